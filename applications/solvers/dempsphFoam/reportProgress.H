@@ -1,0 +1,23 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+\*---------------------------------------------------------------------------*/
+// Progress block: simulated time, time step, particles per cloud, wall
+// time and the estimated time left
+{
+    label i = 0;
+    if (fluidPtr.valid())
+    {
+        cloudSizes[i++].second() = fluidPtr->size();
+    }
+    if (grainsPtr.valid())
+    {
+        cloudSizes[i++].second() = grainsPtr->size();
+    }
+    progress.report(Info, cloudSizes);
+}
+
+// ************************************************************************* //
