@@ -77,6 +77,9 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createFields.H"
 
+    // The walls the run starts from, for ParaView
+    walls.writeVTK();
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -94,6 +97,7 @@ int main(int argc, char *argv[])
         progress.step();
         if (runTime.writeTime())
         {
+            walls.writeVTK();
             #include "reportProgress.H"
         }
     }

@@ -33,7 +33,7 @@
     {
         FatalErrorInFunction
             << "deltaT " << runTime.deltaTValue() << " of "
-            << runTime.controlDict().objectPath()
+            << runTime.controlDict().name()
             << " exceeds the stable step " << maxDeltaTCloud
             << " of the particles: set adjustTimeStep yes or a smaller deltaT"
             << exit(FatalError);

@@ -85,8 +85,8 @@ void Foam::runProgress::report
         os  << "  " << c.first() << " = " << c.second();
     }
     os  << nl
-        << "    wall time = " << hms(elapsed())
-        << "  estimated time left = " << hms(remaining())
+        << "    wall time = " << hms(elapsed()).c_str()
+        << "  estimated time left = " << hms(remaining()).c_str()
         << "  (" << 100*(time_.value() - time_.startTime().value())
                     /max(time_.endTime().value() - time_.startTime().value(), VSMALL)
         << " % of this run)" << nl << endl;

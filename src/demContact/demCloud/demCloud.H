@@ -1,0 +1,505 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::demCloud
+
+Description
+    The grains: DEM spheres with diameter, density, material (species),
+    translation and rotation, in contact with each other and with the STL
+    walls; a regIOobject registered on Time under the name "grains", so
+    that runTime.write() writes its restart state to <time>/grains/ and a
+    VTK file to VTK/grains_<timeIndex>.vtp.
+
+    Physics (constant/demProperties):
+      - contact laws: run-time selectable normal (hertz, hooke), damping
+        (tsuji, none) and tangential (mindlin, none) families acting on a
+        contactPair; pair properties from the two materials
+        (contactPropertyTable);
+      - particle-wall contacts through wallList::findContacts, with the
+        wall velocity at the contact point;
+      - velocity Verlet (second order; velocity-dependent forces use the
+        predicted end-of-step velocity, the tangential spring the
+        mid-step one);
+      - DEM sub-cycles inside the solver's step with its own stable step:
+        min(rayleighFraction t_Rayleigh, t_Hertz(v)/nStepsPerContact) for
+        the smallest, stiffest pair, v the largest relative speed;
+      - external force per grain fExt() (set by the coupling, constant over
+        the step, zero when uncoupled) and gravity from constant/g.
+
+    Numerics:
+      - Verlet neighbour lists (cellLinkedList + neighbourList, full lists,
+        gathered per particle: results do not depend on the number of
+        threads); rebuilt when a grain has moved half the skin; storage
+        reordered by cell at each rebuild;
+      - each particle sums its contacts in the order of its partners'
+        global ids, so that the result does not depend on the storage
+        order or on when the lists were rebuilt (exact restarts);
+      - contact history (tangential springs) kept per contact, keyed by
+        global ids for pairs and by (wall, normal) for walls; survives
+        reordering, rebuilds, injection, removal and restarts.
+
+    Injection (demInjector) and removal: grains leaving the domain box or
+    entering a removal zone are deleted and their mass and number counted
+    per zone and species, cumulative (removedMass(), removedNumber()).
+
+Usage
+    \verbatim
+    normalModel         hertz;
+    dampingModel        tsuji;
+    tangentialModel     mindlin;
+    mindlinCoeffs       { damping yes; }
+
+    materials
+    {
+        glass { E 1e8; nu 0.2; e 0.9; mu 0.2; rho 2500; }
+        steel { E 2e11; nu 0.3; e 0.9; mu 0.2; }
+    }
+    interactions { }                // optional pair e/mu
+
+    // optional, defaults shown
+    rayleighFraction    0.2;
+    nStepsPerContact    25;
+    subCycle            yes;        // no: the solver step is the DEM step
+    neighbourSkin       0.25;       // times the largest diameter
+    domain { min (..); max (..); }  // default: walls and injectors + 10 %
+    removalZones { sink { type box; min (..); max (..); } }
+    injection { pour { ... } }      // see demInjector
+    writeVTK            yes;
+    \endverbatim
+
+SourceFiles
+    demCloud.C
+    demCloudForces.C
+    demCloudIO.C
+    demCloudI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloud_H
+#define demCloud_H
+
+#include "regIOobject.H"
+#include "IOdictionary.H"
+#include "DynamicField.H"
+#include "wallList.H"
+#include "cellLinkedList.H"
+#include "neighbourList.H"
+#include "vtkParticleWriter.H"
+#include "normalContactModel.H"
+#include "dampingModel.H"
+#include "tangentialContactModel.H"
+#include "contactPropertyTable.H"
+#include "demInjector.H"
+#include "particleRegion.H"
+#include "Switch.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class demCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+class demCloud
+:
+    public regIOobject
+{
+public:
+
+    //- Wall-contact history slots per grain
+    static const label nWallSlots = 6;
+
+
+private:
+
+    // Private Data
+
+        //- Time
+        const Time& time_;
+
+        //- Walls
+        const wallList& walls_;
+
+        //- Settings (constant/demProperties)
+        const dictionary dict_;
+
+
+        // Models
+
+            List<demMaterial> materials_;
+            wordList speciesNames_;
+            autoPtr<normalContactModel> normal_;
+            autoPtr<dampingModel> damping_;
+            autoPtr<tangentialContactModel> tangential_;
+            autoPtr<contactPropertyTable> pairs_;
+
+            //- Material index of each wall
+            labelList wallMaterial_;
+
+            //- Gravity
+            vector g_;
+
+
+        // Grains (structure of arrays)
+
+            DynamicList<label> id_;
+            DynamicField<point> x_;
+            DynamicField<vector> U_;
+            DynamicField<vector> omega_;
+            DynamicField<scalar> d_;
+            DynamicField<scalar> rho_;
+            DynamicField<scalar> mass_;
+            DynamicList<label> species_;
+
+            //- Contact force and torque of the last evaluation
+            DynamicField<vector> F_;
+            DynamicField<vector> T_;
+
+            //- External force (coupling)
+            DynamicField<vector> fExt_;
+
+            //- Predicted end-of-step velocities (work)
+            DynamicField<vector> Upred_;
+            DynamicField<vector> omegaPred_;
+
+            //- Next global id
+            label nextId_;
+
+
+        // Neighbour search
+
+            cellLinkedList cll_;
+            neighbourList nl_;
+
+            //- Neighbours of each grain, sorted by global id (CSR)
+            labelList nbrStart_;
+            labelList nbr_;
+
+            //- Owner and partner global ids of the slots (history keys)
+            labelList nbrOwnerId_;
+            labelList nbrPartnerId_;
+
+            //- Positions at the last build
+            pointField x0_;
+
+            //- Skin as a fraction of the largest diameter
+            scalar skinFactor_;
+
+            //- Search radius of the current lists
+            scalar cutoff_;
+
+            //- Lists must be rebuilt before the next force evaluation
+            bool rebuild_;
+
+            //- Number of rebuilds
+            label nRebuilds_;
+
+
+        // Contact history
+
+            //- Tangential spring of each neighbour slot
+            vectorField pairXi_;
+
+            //- Wall contacts per grain: wall (-1 empty), normal, spring
+            DynamicList<label> wallSlotWall_;
+            DynamicField<vector> wallSlotNormal_;
+            DynamicField<vector> wallSlotXi_;
+
+
+        // Time step
+
+            Switch subCycle_;
+            scalar rayleighFraction_;
+            scalar nStepsPerContact_;
+            scalar maxOuterDeltaT_;
+            label nSubCycles_;
+            scalar deltaTDem_;
+
+
+        // Injection and removal
+
+            PtrList<demInjector> injectors_;
+
+            //- Domain box (grains outside are removed)
+            boundBox domain_;
+
+            //- Removal zones
+            PtrList<particleRegion> removalZones_;
+
+            //- Zone names: "domain" first, then the removal zones
+            wordList zoneNames_;
+
+            //- Cumulative removed mass and number [zone][species]
+            List<scalarList> removedMass_;
+            List<labelList> removedNumber_;
+
+
+        // Statistics of the last force evaluation
+
+            label nPairContacts_;
+            label nWallContacts_;
+
+
+        // Output
+
+            Switch writeVTK_;
+            mutable vtkParticleWriter vtk_;
+
+
+    // Private Member Functions
+
+        //- Read materials and models
+        void readModels();
+
+        //- Read injectors, domain and removal zones
+        void readInjectionAndRemoval();
+
+        //- Read the restart state of the start time, if any
+        void readState();
+
+        //- Append one grain
+        label append
+        (
+            const label id,
+            const point& x,
+            const vector& U,
+            const vector& omega,
+            const scalar d,
+            const scalar rho,
+            const label species
+        );
+
+        //- Keep the grains of 'order' in that order (all arrays)
+        void gather(const labelUList& order);
+
+        //- Rebuild the neighbour lists (reorders storage, remaps history)
+        void rebuildNeighbours();
+
+        //- Largest displacement since the last build exceeds half the skin
+        bool needRebuild() const;
+
+        //- Stable DEM step of the current state
+        scalar stableDeltaT() const;
+
+        //- Contact forces and torques of all grains; fraction places
+        //  moving walls within the outer step
+        void calcForces(const scalar dt, const scalar fraction);
+
+        //- One velocity-Verlet step
+        void step(const scalar dt, const scalar fraction);
+
+        //- Inject the grains due by now
+        void inject();
+
+        //- Remove grains outside the domain or inside removal zones
+        void remove();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("demCloud");
+
+
+    // Constructors
+
+        //- Construct from constant/demProperties and the restart state of
+        //  the start time
+        demCloud(const Time& runTime, const wallList& walls);
+
+        //- Construct from a dictionary (tests, utilities); the restart
+        //  state of the start time is read if present
+        demCloud
+        (
+            const Time& runTime,
+            const wallList& walls,
+            const dictionary& dict
+        );
+
+        //- No copy construct
+        demCloud(const demCloud&) = delete;
+
+        //- No copy assignment
+        void operator=(const demCloud&) = delete;
+
+
+    //- Destructor
+    virtual ~demCloud() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            //- Number of grains
+            inline label size() const;
+
+            inline const labelUList& ids() const;
+            inline const pointField& positions() const;
+            inline const vectorField& U() const;
+            inline const vectorField& omega() const;
+            inline const scalarField& d() const;
+            inline const scalarField& rho() const;
+            inline const scalarField& mass() const;
+            inline const labelUList& species() const;
+
+            //- Contact force and torque of the last step
+            inline const vectorField& contactForce() const;
+            inline const vectorField& contactTorque() const;
+
+            //- External force per grain (writable; zero when uncoupled)
+            inline vectorField& fExt();
+            inline const vectorField& fExt() const;
+
+            //- Species (material) names
+            inline const wordList& speciesNames() const;
+
+            //- Index of a species, -1 if none
+            label speciesIndex(const word& name) const;
+
+            //- Materials
+            inline const UList<demMaterial>& materials() const;
+
+            //- Pair properties
+            inline const contactPropertyTable& pairProperties() const;
+
+            //- Contact laws
+            inline const normalContactModel& normalModel() const;
+            inline const dampingModel& damping() const;
+            inline const tangentialContactModel& tangentialModel() const;
+
+            //- Material index of each wall
+            inline const labelList& wallMaterials() const;
+
+            //- Gravity
+            inline const vector& g() const;
+
+            //- Walls
+            inline const wallList& walls() const;
+
+
+        // Removal accounting
+
+            //- Zone names: "domain" (outside the domain box) first
+            inline const wordList& removalZoneNames() const;
+
+            //- Index of a removal zone, -1 if none
+            label removalZoneIndex(const word& name) const;
+
+            //- Cumulative mass removed [zone][species]
+            inline const List<scalarList>& removedMass() const;
+
+            //- Cumulative number removed [zone][species]
+            inline const List<labelList>& removedNumber() const;
+
+
+        // Statistics
+
+            //- Translational plus rotational kinetic energy
+            scalar kineticEnergy() const;
+
+            //- Total linear momentum
+            vector linearMomentum() const;
+
+            //- Total angular momentum about the origin
+            vector angularMomentum() const;
+
+            //- Contacts (pair plus wall) per grain, last evaluation
+            scalar contactsPerParticle() const;
+
+            //- Pair and wall contacts of the last evaluation
+            inline label nPairContacts() const;
+            inline label nWallContacts() const;
+
+            //- Sub-cycles and DEM step of the last evolve
+            inline label nSubCycles() const;
+            inline scalar deltaTDem() const;
+
+            //- Number of neighbour-list rebuilds so far
+            inline label nRebuilds() const;
+
+            //- Domain box
+            inline const boundBox& domain() const;
+
+
+        // Edit
+
+            //- Add a grain (tests, utilities); species by index; returns
+            //  its global id
+            label addParticle
+            (
+                const point& x,
+                const vector& U,
+                const vector& omega,
+                const scalar d,
+                const label species
+            );
+
+
+        // Evolution
+
+            //- Largest solver step: large when DEM sub-cycles, otherwise
+            //  the stable DEM step
+            scalar maxDeltaT() const;
+
+            //- Advance from t - deltaT to t (deltaT = runTime.deltaTValue())
+            void evolve();
+
+
+        // Write
+
+            //- Write VTK/grains_<timeIndex>.vtp
+            void writeVTK() const;
+
+            //- Write the restart state to <time>/grains/ and the VTK file
+            virtual bool writeObject
+            (
+                IOstream::streamFormat fmt,
+                IOstream::versionNumber ver,
+                IOstream::compressionType cmp,
+                const bool valid
+            ) const;
+
+            //- Not used (the fields are written separately)
+            virtual bool writeData(Ostream&) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "demCloudI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

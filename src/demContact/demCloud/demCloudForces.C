@@ -1,0 +1,204 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    Contact forces and torques of the grains: particle-particle contacts
+    from the Verlet lists, particle-wall contacts from the walls.  One
+    pass per grain gathers all its contacts (no write to other grains:
+    thread-count independent); each law is odd in the pair, so the two
+    grains of a contact get exactly opposite forces.
+
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "FixedList.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
+{
+    const label n = size();
+    const contactPropertyTable& pairs = *pairs_;
+    const normalContactModel& normal = *normal_;
+    const dampingModel& damping = *damping_;
+    const tangentialContactModel& tangential = *tangential_;
+    const bool hasWalls = walls_.size() > 0;
+
+    label nPair = 0;
+    label nWall = 0;
+
+    #pragma omp parallel for schedule(dynamic, 256) reduction(+:nPair, nWall)
+    for (label i = 0; i < n; ++i)
+    {
+        const point& xi = x_[i];
+        const scalar Ri = 0.5*d_[i];
+        const scalar mi = mass_[i];
+        const label si = species_[i];
+
+        vector Fi(Zero);
+        vector Ti(Zero);
+        contactPair c;
+
+        // Particle-particle contacts, in the order of the partners' ids
+        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        {
+            const label j = nbr_[k];
+            const vector r(xi - x_[j]);
+            const scalar Rj = 0.5*d_[j];
+            const scalar sumR = Ri + Rj;
+            const scalar dSqr = magSqr(r);
+
+            if (dSqr >= sqr(sumR) || dSqr <= 0)
+            {
+                pairXi_[k] = Zero;
+                continue;
+            }
+            ++nPair;
+
+            const scalar dist = sqrt(dSqr);
+            c.delta = sumR - dist;
+            c.normal = r/dist;
+
+            // Contact point in the middle of the overlap
+            const scalar armI = Ri - 0.5*c.delta;
+            const scalar armJ = Rj - 0.5*c.delta;
+            c.vRel =
+                (Upred_[i] - Upred_[j])
+              - ((armI*omegaPred_[i] + armJ*omegaPred_[j]) ^ c.normal);
+            c.dsRel =
+                dt
+               *(
+                    (U_[i] - U_[j])
+                  - ((armI*omega_[i] + armJ*omega_[j]) ^ c.normal)
+                );
+
+            c.Rstar = Ri*Rj/sumR;
+            c.mstar = mi*mass_[j]/(mi + mass_[j]);
+
+            const contactPropertyTable::pairProperties& p =
+                pairs(si, species_[j]);
+            c.Estar = p.Estar;
+            c.Gstar = p.Gstar;
+            c.alpha = p.alpha;
+            c.mu = p.mu;
+
+            const scalar Fe = normal.force(c);
+            const scalar Fn = max(Fe + damping.force(c, Fe), scalar(0));
+            const vector Ft(tangential.force(c, Fn, pairXi_[k]));
+
+            Fi += Fn*c.normal + Ft;
+            Ti -= armI*(c.normal ^ Ft);
+        }
+
+        // Particle-wall contacts
+        if (hasWalls)
+        {
+            static thread_local DynamicList<wallContact> wc;
+            wc.clear();
+            walls_.findContacts(xi, Ri, wc, fraction);
+
+            const label base = i*nWallSlots;
+            FixedList<label, nWallSlots> newWall(-1);
+            FixedList<vector, nWallSlots> newNormal(Zero);
+            FixedList<vector, nWallSlots> newXi(Zero);
+            FixedList<bool, nWallSlots> used(false);
+            label nNew = 0;
+
+            for (const wallContact& w : wc)
+            {
+                ++nWall;
+
+                // History: the old contact with the same wall and the
+                // closest normal (follows the grain across triangles)
+                vector xiW(Zero);
+                label best = -1;
+                scalar bestDot = 0.5;
+                for (label s = 0; s < nWallSlots; ++s)
+                {
+                    if (!used[s] && wallSlotWall_[base + s] == w.wall)
+                    {
+                        const scalar dot = (w.normal & wallSlotNormal_[base + s]);
+                        if (dot > bestDot)
+                        {
+                            bestDot = dot;
+                            best = s;
+                        }
+                    }
+                }
+                if (best >= 0)
+                {
+                    used[best] = true;
+                    xiW = wallSlotXi_[base + best];
+                }
+
+                c.delta = Ri - w.distance;
+                c.normal = w.normal;
+                const vector arm(-w.distance*w.normal);
+                c.vRel = Upred_[i] + (omegaPred_[i] ^ arm) - w.velocity;
+                c.dsRel = dt*(U_[i] + (omega_[i] ^ arm) - w.velocity);
+                c.Rstar = Ri;
+                c.mstar = mi;
+
+                const contactPropertyTable::pairProperties& p =
+                    pairs(si, wallMaterial_[w.wall]);
+                c.Estar = p.Estar;
+                c.Gstar = p.Gstar;
+                c.alpha = p.alpha;
+                c.mu = p.mu;
+
+                const scalar Fe = normal.force(c);
+                const scalar Fn = max(Fe + damping.force(c, Fe), scalar(0));
+                const vector Ft(tangential.force(c, Fn, xiW));
+
+                Fi += Fn*c.normal + Ft;
+                Ti += arm ^ Ft;
+
+                if (nNew < nWallSlots)
+                {
+                    newWall[nNew] = w.wall;
+                    newNormal[nNew] = w.normal;
+                    newXi[nNew] = xiW;
+                    ++nNew;
+                }
+            }
+
+            for (label s = 0; s < nWallSlots; ++s)
+            {
+                wallSlotWall_[base + s] = newWall[s];
+                wallSlotNormal_[base + s] = newNormal[s];
+                wallSlotXi_[base + s] = newXi[s];
+            }
+        }
+
+        F_[i] = Fi;
+        T_[i] = Ti;
+    }
+
+    nPairContacts_ = nPair/2;
+    nWallContacts_ = nWall;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::tangentialContactModels::frictionless
+
+Description
+    No tangential force:
+    \verbatim
+    tangentialModel none;
+    \endverbatim
+
+SourceFiles
+    frictionless.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef tangentialContactModels_frictionless_H
+#define tangentialContactModels_frictionless_H
+
+#include "tangentialContactModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace tangentialContactModels
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class frictionless Declaration
+\*---------------------------------------------------------------------------*/
+
+class frictionless
+:
+    public tangentialContactModel
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        //- Construct from the demProperties dictionary
+        explicit frictionless(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~frictionless() = default;
+
+
+    // Member Functions
+
+        //- Zero; clears the history
+        virtual vector force
+        (
+            const contactPair&,
+            const scalar,
+            vector& xi
+        ) const
+        {
+            xi = Zero;
+            return Zero;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace tangentialContactModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

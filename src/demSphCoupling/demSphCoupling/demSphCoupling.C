@@ -1,0 +1,222 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "demSphCoupling.H"
+#include "sphCloud.H"
+#include "demCloud.H"
+#include "cubicSpline.H"
+#include "wendlandC2.H"
+#include "labelIOField.H"
+#include "scalarIOField.H"
+#include "vectorIOField.H"
+#include <chrono>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(demSphCoupling, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::demSphCoupling::wallClock()
+{
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+
+Foam::scalar Foam::demSphCoupling::readBounded
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lower,
+    const scalar upper
+)
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    if (!(value > lower && value <= upper))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' must be in (" << lower << ", "
+            << upper << "], got " << value << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+void Foam::demSphCoupling::write() const
+{
+    const fileName local("coupling");
+
+    auto io = [&](const word& name)
+    {
+        return
+            IOobject
+            (
+                name,
+                time_.timeName(),
+                local,
+                time_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            );
+    };
+
+    labelIOField(io("id"), grains_.ids()).write();
+    scalarIOField(io("eps"), exchange_.grainEps()).write();
+    vectorIOField(io("Uf"), exchange_.grainFluidVelocity()).write();
+    vectorIOField(io("Fint"), exchange_.grainForce()).write();
+    scalarIOField(io("wetness"), exchange_.wetness()).write();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demSphCoupling::demSphCoupling
+(
+    const Time& runTime,
+    sphCloud& fluid,
+    demCloud& grains
+)
+:
+    time_(runTime),
+    fluid_(fluid),
+    grains_(grains),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::NO_WRITE
+        )
+    ),
+    drag_(dragModel::New(dict_)),
+    epsMin_(readBounded(dict_, "epsMin", 0.3, 0, 1)),
+    force_
+    (
+        drag_(),
+        fluid.rho0(),
+        fluid.nu(),
+        fluid.g(),
+        readBounded(dict_, "shepardDry", 0.2, 0, 1),
+        readBounded(dict_, "shepardWet", 0.8, 0, 1)
+    ),
+    writeFields_(dict_.getOrDefault<bool>("writeFields", true)),
+    exchange_(),
+    Vf_(),
+    elapsed_(0),
+    nUpdates_(0),
+    wallStart_(wallClock())
+{
+    Info<< "DEM-SPH coupling: drag " << drag_->type()
+        << ", epsMin " << epsMin_
+        << ", Shepard sum dry/wet " << force_.shepardDry() << "/"
+        << force_.shepardWet()
+        << ", kernel support " << fluid.kernel().support() << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demSphCoupling::update()
+{
+    const scalar start = wallClock();
+
+    const label nf = fluid_.size();
+    const scalarField& mf = fluid_.mass();
+    const scalarField& rhof = fluid_.rho();
+
+    Vf_.setSize(nf);
+    #pragma omp parallel for schedule(static)
+    for (label a = 0; a < nf; ++a)
+    {
+        Vf_[a] = mf[a]/rhof[a];
+    }
+
+    // Concrete (final) kernels: W inlined in the pair loops
+    const sphKernel& kernel = fluid_.kernel();
+
+    #define computeExchange(K)                                                 \
+        exchange_.compute                                                      \
+        (                                                                      \
+            K, epsMin_, force_,                                                \
+            fluid_.positions(), Vf_, fluid_.U(),                               \
+            grains_.positions(), grains_.d(), grains_.U(),                     \
+            fluid_.eps(), fluid_.fInt(), grains_.fExt()                        \
+        )
+
+    if (isA<sphKernels::cubicSpline>(kernel))
+    {
+        computeExchange(refCast<const sphKernels::cubicSpline>(kernel));
+    }
+    else if (isA<sphKernels::wendlandC2>(kernel))
+    {
+        computeExchange(refCast<const sphKernels::wendlandC2>(kernel));
+    }
+    else
+    {
+        computeExchange(kernel);
+    }
+
+    #undef computeExchange
+
+    elapsed_ += wallClock() - start;
+    ++nUpdates_;
+
+    if (time_.writeTime())
+    {
+        if (writeFields_)
+        {
+            write();
+        }
+        report(Info);
+    }
+}
+
+
+void Foam::demSphCoupling::report(Ostream& os) const
+{
+    const scalar run = wallClock() - wallStart_;
+
+    os  << "Coupling: " << exchange_.nPairs() << " fluid-grain pairs, "
+        << elapsed_ << " s in " << nUpdates_ << " updates";
+    if (run > 0)
+    {
+        os  << " (" << 100*elapsed_/run << " % of the run)";
+    }
+    os  << endl;
+}
+
+// ************************************************************************* //

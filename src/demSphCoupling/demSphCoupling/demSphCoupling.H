@@ -1,0 +1,253 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::demSphCoupling
+
+Description
+    Two-way coupling of the SPH fluid (sphCloud "fluid") and the DEM grains
+    (demCloud "grains") by the local averaging technique of Markauskas,
+    Kruggel-Emden & Scherer (section "Fluid-solid interaction"):
+
+      - fluid fraction at each fluid particle, eps_a = 1 - sum_i V_i W_ai,
+        bounded below by epsMin, into fluid.eps() (the fluid's equation of
+        state uses rhoBar/(eps rho0));
+      - fluid fraction and velocity at each grain by Shepard interpolation,
+        eps_i = sum_a eps_a V_a W_ai / sum_a V_a W_ai (likewise u_f);
+      - interaction force on each grain F_int = F_D/eps - V_i rho_f g with
+        the selected drag law, into grains.fExt();
+      - its reaction on the fluid with the weights
+        V_a W_ai / sum_b V_b W_bi, into fluid.fInt(), so that the exchanged
+        momentum sums to zero.
+
+    V_a = m_a/rhoBar_a, W the fluid's kernel.  Grains near the free surface
+    get a fraction w of the force from the Shepard sum S_i = sum_a V_a W_ai
+    (see grainFluidForce): dry grains (S_i < shepardDry) exchange nothing.
+    The numerics live in demSphInteraction (plain arrays, tested alone).
+
+    update() is called once per fluid step, after ++runTime and before
+    fluid.evolve() and grains.evolve(): the forces of the state at the start
+    of the step act over the whole step (the DEM sub-cycles hold them
+    fixed; the drag relaxation time m/K of mm grains is >~ 1e-3 s, far
+    above the SPH step).
+
+    Wall-clock time spent in update() is accumulated (elapsedTime()) and
+    printed with the run's share at write times.
+
+Usage
+    constant/couplingProperties:
+    \verbatim
+        dragModel       diFelice;   // diFelice | schillerNaumann | stokes
+        epsMin          0.3;        // optional, floor of the fluid fraction
+        shepardDry      0.2;        // optional, dry below this Shepard sum
+        shepardWet      0.8;        // optional, fully immersed above it
+        writeFields     true;       // optional, fields in <time>/coupling
+    \endverbatim
+
+    epsMin: random close packing of spheres leaves eps = 0.36; the point-
+    sampled kernel sum scatters below that in a dense bed, and eps enters
+    the drag as eps^(1 - chi) (chi up to 3.7) and the fluid's equation of
+    state as 1/eps.  The floor 0.3 bounds both (0.3^-2.7 = 26).
+
+    With writeFields, at write times the grain-side state of the exchange
+    (of the step's start) goes to <time>/coupling/: eps, Uf (fluid velocity
+    at the grain), Fint (force on the grain), wetness, in the grains'
+    storage order, with their ids.  Diagnostics only: not read on restart
+    (update() recomputes everything from the clouds).
+
+SourceFiles
+    demSphCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demSphCoupling_H
+#define demSphCoupling_H
+
+#include "IOdictionary.H"
+#include "Time.H"
+#include "dragModel.H"
+#include "grainFluidForce.H"
+#include "demSphInteraction.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+// Forward Declarations
+class sphCloud;
+class demCloud;
+
+/*---------------------------------------------------------------------------*\
+                        Class demSphCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class demSphCoupling
+{
+    // Private Data
+
+        //- Time
+        const Time& time_;
+
+        //- The fluid
+        sphCloud& fluid_;
+
+        //- The grains
+        demCloud& grains_;
+
+        //- constant/couplingProperties
+        const IOdictionary dict_;
+
+        //- Drag law
+        autoPtr<dragModel> drag_;
+
+        //- Floor of the fluid fraction
+        const scalar epsMin_;
+
+        //- Force on one grain
+        const grainFluidForce force_;
+
+        //- Write <time>/coupling/* at write times
+        const bool writeFields_;
+
+        //- The exchange on plain arrays (owns the neighbour search)
+        demSphInteraction exchange_;
+
+        //- SPH volumes m_a/rhoBar_a of the fluid particles
+        DynamicList<scalar> Vf_;
+
+        //- Wall-clock seconds spent in update()
+        scalar elapsed_;
+
+        //- Number of updates
+        label nUpdates_;
+
+        //- Wall clock at construction
+        const scalar wallStart_;
+
+
+    // Private Member Functions
+
+        //- Wall-clock seconds (steady clock)
+        static scalar wallClock();
+
+        //- Read a scalar in (lower, upper], else FatalIOError
+        static scalar readBounded
+        (
+            const dictionary& dict,
+            const word& key,
+            const scalar deflt,
+            const scalar lower,
+            const scalar upper
+        );
+
+        //- Write the grain-side fields to <time>/coupling
+        void write() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("demSphCoupling");
+
+
+    // Constructors
+
+        //- Construct from constant/couplingProperties for the two clouds
+        demSphCoupling
+        (
+            const Time& runTime,
+            sphCloud& fluid,
+            demCloud& grains
+        );
+
+        //- No copy construct
+        demSphCoupling(const demSphCoupling&) = delete;
+
+        //- No copy assignment
+        void operator=(const demSphCoupling&) = delete;
+
+
+    //- Destructor
+    virtual ~demSphCoupling() = default;
+
+
+    // Member Functions
+
+        //- The drag law
+        const dragModel& drag() const
+        {
+            return *drag_;
+        }
+
+        //- Floor of the fluid fraction
+        scalar epsMin() const
+        {
+            return epsMin_;
+        }
+
+        //- The force on one grain
+        const grainFluidForce& force() const
+        {
+            return force_;
+        }
+
+        //- State of the last exchange (grain-side fields, pair count)
+        const demSphInteraction& exchange() const
+        {
+            return exchange_;
+        }
+
+        //- Wall-clock seconds spent in update() so far
+        scalar elapsedTime() const
+        {
+            return elapsed_;
+        }
+
+        //- Number of updates so far
+        label nUpdates() const
+        {
+            return nUpdates_;
+        }
+
+        //- Exchange the interaction forces for the state at the start of
+        //  the step: sets fluid.eps(), fluid.fInt() and grains.fExt()
+        void update();
+
+        //- Print the time spent in the coupling and its share of the
+        //  wall time since construction
+        void report(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

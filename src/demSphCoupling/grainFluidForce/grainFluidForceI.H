@@ -1,0 +1,123 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "mathematicalConstants.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+inline Foam::grainFluidForce::grainFluidForce
+(
+    const dragModel& drag,
+    const scalar rhoF,
+    const scalar nu,
+    const vector& g,
+    const scalar shepardDry,
+    const scalar shepardWet
+)
+:
+    drag_(drag),
+    rhoF_(rhoF),
+    nu_(nu),
+    g_(g),
+    shepardDry_(shepardDry),
+    shepardWet_(shepardWet)
+{
+    if (!(shepardDry_ > 0 && shepardWet_ > shepardDry_))
+    {
+        FatalErrorInFunction
+            << "need 0 < shepardDry < shepardWet, got shepardDry "
+            << shepardDry_ << ", shepardWet " << shepardWet_
+            << exit(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+inline const Foam::dragModel& Foam::grainFluidForce::drag() const
+{
+    return drag_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::rhoF() const
+{
+    return rhoF_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::nu() const
+{
+    return nu_;
+}
+
+
+inline const Foam::vector& Foam::grainFluidForce::g() const
+{
+    return g_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::shepardDry() const
+{
+    return shepardDry_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::shepardWet() const
+{
+    return shepardWet_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::wetness(const scalar S) const
+{
+    const scalar w = (S - shepardDry_)/(shepardWet_ - shepardDry_);
+    return w < 0 ? 0 : (w > 1 ? 1 : w);
+}
+
+
+inline Foam::vector Foam::grainFluidForce::F
+(
+    const scalar d,
+    const scalar eps,
+    const vector& Ur,
+    const scalar w
+) const
+{
+    if (w <= 0)
+    {
+        return Zero;
+    }
+
+    const scalar V = constant::mathematical::pi/6*d*d*d;
+
+    return w*(drag_.F(d, eps, Ur, rhoF_, nu_)/eps - V*rhoF_*g_);
+}
+
+// ************************************************************************* //

@@ -1,0 +1,167 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+Class
+    Foam::sphKernels::cubicSpline
+
+Description
+    The cubic spline kernel of Monaghan & Lattanzio, 3D, support 2h
+    (the paper's Eq. KernelSpline):
+    \verbatim
+        W(q) = alpha_D (1 - 3/2 q^2 + 3/4 q^3)   0 <= q < 1
+               alpha_D 1/4 (2 - q)^3             1 <= q < 2
+               0                                 q >= 2
+        q = r/h,  alpha_D = 1/(pi h^3)
+    \endverbatim
+    evaluated branch-free as alpha_D (t^3/4 - s^3) with t = max(2 - q, 0),
+    s = max(1 - q, 0).
+
+    References:
+    \verbatim
+        Monaghan, J.J. (2005). Smoothed particle hydrodynamics.
+        Rep. Prog. Phys. 68, 1703-1759.
+    \endverbatim
+
+Usage
+    \verbatim
+    kernel  cubicSpline;
+    \endverbatim
+
+SourceFiles
+    cubicSpline.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphKernels_cubicSpline_H
+#define sphKernels_cubicSpline_H
+
+#include "sphKernel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sphKernels
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class cubicSpline Declaration
+\*---------------------------------------------------------------------------*/
+
+class cubicSpline final
+:
+    public sphKernel
+{
+    // Private Data
+
+        //- alpha_D = 1/(pi h^3)
+        const scalar alpha_;
+
+        //- alpha_D/h: F = (dW/dq)/(h r)
+        const scalar alphaOverH_;
+
+
+    // Private Member Functions
+
+        //- (dW/dq)/alpha_D
+        static inline scalar dWdq(const scalar q)
+        {
+            const scalar t = max(2 - q, scalar(0));
+            const scalar s = max(1 - q, scalar(0));
+            return -0.75*t*t + 3*s*s;
+        }
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cubicSpline");
+
+
+    // Constructors
+
+        //- Construct from the fluid dictionary and the smoothing length
+        cubicSpline(const dictionary& dict, const scalar h);
+
+
+    //- Destructor
+    virtual ~cubicSpline() = default;
+
+
+    // Member Functions
+
+        //- Support radius in units of h
+        virtual scalar supportFactor() const
+        {
+            return 2;
+        }
+
+        //- Kernel value
+        virtual scalar W(const scalar r) const
+        {
+            const scalar q = r*invH_;
+            const scalar t = max(2 - q, scalar(0));
+            const scalar s = max(1 - q, scalar(0));
+            return alpha_*(0.25*t*t*t - s*s*s);
+        }
+
+        //- dW/dr
+        virtual scalar dWdr(const scalar r) const
+        {
+            return alphaOverH_*dWdq(r*invH_);
+        }
+
+        //- (dW/dr)/r; dW/dq vanishes at q = 0 so the floor on r is exact
+        virtual scalar F(const scalar r) const
+        {
+            return alphaOverH_*dWdq(r*invH_)/max(r, 1e-12*h_);
+        }
+
+        //- Branch-free W and F from r^2, for the pair loops
+        inline void evaluate(const scalar r2, scalar& w, scalar& f) const
+        {
+            const scalar r = std::sqrt(r2);
+            const scalar q = r*invH_;
+            const scalar t = max(2 - q, scalar(0));
+            const scalar s = max(1 - q, scalar(0));
+            const scalar t2 = t*t;
+            const scalar s2 = s*s;
+            w = alpha_*(0.25*t2*t - s2*s);
+            f = alphaOverH_*(3*s2 - 0.75*t2)/max(r, 1e-12*h_);
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace sphKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

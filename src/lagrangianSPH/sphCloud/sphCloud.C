@@ -1,0 +1,1063 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "cubicSpline.H"
+#include "wendlandC2.H"
+#include "particleRegion.H"
+#include "uniformDimensionedFields.H"
+#include "IFstream.H"
+#include <chrono>
+
+#ifdef _OPENMP
+    #include <omp.h>
+#endif
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sphCloud, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+double Foam::sphCloud::now()
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
+
+
+Foam::label Foam::sphCloud::memoryKB(const word& key)
+{
+    IFstream is("/proc/self/status");
+    if (!is.good())
+    {
+        return 0;
+    }
+    string line;
+    while (is.good() && is.getLine(line))
+    {
+        if (line.compare(0, key.size() + 1, key + ":") == 0)
+        {
+            return label(std::atol(line.c_str() + key.size() + 1));
+        }
+    }
+    return 0;
+}
+
+
+void Foam::sphCloud::readParameters()
+{
+    const dictionary& dict = dict_;
+
+    dx_ = dict.get<scalar>("dx");
+    if (!(dx_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'dx' must be > 0, got " << dx_ << exit(FatalIOError);
+    }
+
+    const scalar hdx = dict.get<scalar>("hdx");
+    if (!(hdx > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'hdx' must be > 0, got " << hdx << exit(FatalIOError);
+    }
+    h_ = hdx*dx_;
+
+    nu_ = dict.get<scalar>("nu");
+    if (!(nu_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'nu' must be >= 0, got " << nu_ << exit(FatalIOError);
+    }
+
+    xsphEps_ = dict.lookupOrDefault<scalar>("xsph", 0.5);
+    if (!(xsphEps_ >= 0 && xsphEps_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'xsph' must be in [0, 1], got " << xsphEps_
+            << exit(FatalIOError);
+    }
+
+    const scalar delta = dict.lookupOrDefault<scalar>("viscosityDelta", 0.1);
+    if (!(delta > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'viscosityDelta' must be > 0, got " << delta
+            << exit(FatalIOError);
+    }
+    eta2_ = sqr(delta*h_);
+
+    kernel_ = sphKernel::New(dict, h_);
+
+    // Density diffusion: none (default) or molteniColagrossi
+    {
+        const dictionary ddDict(dict.subOrEmptyDict("densityDiffusion"));
+        const word ddType(ddDict.lookupOrDefault<word>("type", "none"));
+        if (ddType == "none")
+        {
+            deltaSPH_ = 0;
+        }
+        else if (ddType == "molteniColagrossi")
+        {
+            deltaSPH_ = ddDict.lookupOrDefault<scalar>("delta", 0.1);
+            if (!(deltaSPH_ > 0))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "entry 'densityDiffusion/delta' must be > 0, got "
+                    << deltaSPH_ << exit(FatalIOError);
+            }
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict)
+                << "unknown densityDiffusion type " << ddType
+                << ", valid types: (none molteniColagrossi)"
+                << exit(FatalIOError);
+        }
+    }
+
+    // Time-step criteria
+    {
+        const dictionary tsDict(dict.subOrEmptyDict("timeStep"));
+        cflCoeff_ = tsDict.lookupOrDefault<scalar>("CFL", 0.2);
+        viscousCoeff_ = tsDict.lookupOrDefault<scalar>("viscous", 0.125);
+        forceCoeff_ = tsDict.lookupOrDefault<scalar>("force", 0.25);
+        if (!(cflCoeff_ > 0) || !(viscousCoeff_ > 0) || !(forceCoeff_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entries 'timeStep/CFL', 'viscous' and 'force' must be"
+                << " > 0, got " << cflCoeff_ << ", " << viscousCoeff_
+                << ", " << forceCoeff_ << exit(FatalIOError);
+        }
+    }
+
+    // Neighbour search
+    scalar cellFactor = 0.5;
+    {
+        const dictionary nsDict(dict.subOrEmptyDict("neighbourSearch"));
+        skin_ = h_*nsDict.lookupOrDefault<scalar>("skin", 0.2);
+        wallSkin_ = h_*nsDict.lookupOrDefault<scalar>("wallSkin", 2);
+        cellFactor = nsDict.lookupOrDefault<scalar>("cellFactor", 0.5);
+        if (!(skin_ >= 0) || !(wallSkin_ >= 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entries 'neighbourSearch/skin' and 'wallSkin' must be"
+                << " >= 0" << exit(FatalIOError);
+        }
+        if (!(cellFactor > 0.1 && cellFactor <= 1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'neighbourSearch/cellFactor' must be in (0.1, 1],"
+                << " got " << cellFactor << exit(FatalIOError);
+        }
+    }
+    grid_.setCellSize(cellFactor*(kernel_->support() + skin_));
+
+    // Density range
+    {
+        const Pair<scalar> range
+        (
+            dict.lookupOrDefault<Pair<scalar>>
+            (
+                "densityRange",
+                Pair<scalar>(0.5, 2)
+            )
+        );
+        rhoRatioMin_ = range.first();
+        rhoRatioMax_ = range.second();
+        if (!(rhoRatioMin_ > 0) || !(rhoRatioMax_ > rhoRatioMin_))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'densityRange' needs 0 < min < max, got " << range
+                << exit(FatalIOError);
+        }
+    }
+
+    // Settling
+    if (dict.found("damping"))
+    {
+        const dictionary& dDict = dict.subDict("damping");
+        dampingEnd_ = dDict.get<scalar>("endTime");
+        dampingTimeScale_ = dDict.get<scalar>("timeScale");
+        if (!(dampingTimeScale_ > 0))
+        {
+            FatalIOErrorInFunction(dDict)
+                << "entry 'timeScale' must be > 0, got " << dampingTimeScale_
+                << exit(FatalIOError);
+        }
+    }
+
+    // Domain: given, else the walls' box grown by a tenth of its span
+    if (dict.found("domain"))
+    {
+        const dictionary& dDict = dict.subDict("domain");
+        domain_ = boundBox(dDict.get<point>("min"), dDict.get<point>("max"));
+        hasDomain_ = true;
+    }
+    else if (walls_.size() && walls_.bounds().valid())
+    {
+        domain_ = walls_.bounds();
+        domain_.inflate(0.1);
+        hasDomain_ = true;
+    }
+
+    profiling_ = dict.lookupOrDefault<Switch>("profiling", false);
+
+    // Gravity: constant/g, as OpenFOAM solvers read it
+    const word gName("g");
+    if (time_.foundObject<uniformDimensionedVectorField>(gName))
+    {
+        g_ = time_.lookupObject<uniformDimensionedVectorField>(gName).value();
+    }
+    else
+    {
+        IOobject gIO
+        (
+            gName,
+            time_.constant(),
+            time_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+        {
+            g_ = uniformDimensionedVectorField(gIO).value();
+        }
+        else
+        {
+            Info<< "fluid: no " << time_.constant()/gName
+                << ", gravity is zero" << endl;
+        }
+    }
+}
+
+
+void Foam::sphCloud::createInitialFluid()
+{
+    if (!dict_.found("initialFluid"))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "no restart fields in " << time_.timeName()/name()
+            << " and no entry 'initialFluid' to create the fluid from"
+            << exit(FatalIOError);
+    }
+    const dictionary& fluidDict = dict_.subDict("initialFluid");
+
+    DynamicList<point> pts;
+    DynamicList<vector> Us;
+    DynamicList<scalar> rhos;
+
+    const scalar magG = mag(g_);
+    const vector gHat(magG > 0 ? g_/magG : vector::zero);
+
+    for (const entry& e : fluidDict)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        const dictionary& rDict = e.dict();
+        autoPtr<particleRegion> region(particleRegion::New(rDict, time_));
+
+        const pointField lattice(region->lattice(dx_));
+        const vector U0(rDict.lookupOrDefault<vector>("U", Zero));
+        const bool hydrostatic =
+            rDict.lookupOrDefault<Switch>("hydrostatic", false);
+
+        // Hydrostatic start: the pressure of the column above, from the
+        // highest lattice point plus half a spacing (the free surface)
+        scalar top = -GREAT;
+        for (const point& p : lattice)
+        {
+            top = max(top, -(p & gHat));
+        }
+        top += 0.5*dx_;
+
+        for (const point& p : lattice)
+        {
+            pts.append(p);
+            Us.append(U0);
+            if (hydrostatic && magG > 0)
+            {
+                const scalar depth = top + (p & gHat);
+                rhos.append(eos_.rho(eos_.rho0()*magG*depth, 1));
+            }
+            else
+            {
+                rhos.append(eos_.rho0());
+            }
+        }
+
+        Info<< "fluid: region " << region->name() << " (" << region->type()
+            << "): " << lattice.size() << " particles" << endl;
+    }
+
+    const label n = pts.size();
+    positions_.transfer(pts);
+    U_.transfer(Us);
+    rho_.transfer(rhos);
+
+    ids_.setSize(n);
+    forAll(ids_, i)
+    {
+        ids_[i] = i;
+    }
+    mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
+    eps_.setSize(n, 1);
+    fInt_.setSize(n, Zero);
+    p_.setSize(n);
+    forAll(p_, i)
+    {
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+    }
+}
+
+
+void Foam::sphCloud::resizeWork()
+{
+    const label n = size();
+
+    dUdt_.setSize(n, Zero);
+    drhodt_.setSize(n, Zero);
+    dxsph_.setSize(n, Zero);
+    dUdtNew_.setSize(n);
+    dxsphNew_.setSize(n, Zero);
+    wallClear_.setSize(n);
+    wallClear_ = 0;
+
+    resizePairData(n);
+    order_.setSize(n);
+}
+
+
+void Foam::sphCloud::resizePairData(const label n)
+{
+    // Padded: a chunk of simdWidth lanes may read past the last particle
+    const label np = n + simdWidth;
+    sx_.setSize(np);
+    sy_.setSize(np);
+    sz_.setSize(np);
+    sux_.setSize(np);
+    suy_.setSize(np);
+    suz_.setSize(np);
+    srho_.setSize(np);
+    sInvRho_.setSize(np);
+    sP_.setSize(np);
+    sm_.setSize(np);
+    if (deltaSPH_ > 0)
+    {
+        sRhoI_.setSize(np);
+    }
+
+    // Benign padding: far away, unit density, no mass
+    for (label i = n; i < np; ++i)
+    {
+        sx_[i] = sy_[i] = sz_[i] = GREAT;
+        sux_[i] = suy_[i] = suz_[i] = 0;
+        srho_[i] = sInvRho_[i] = 1;
+        sP_[i] = 0;
+        sm_[i] = 0;
+        if (deltaSPH_ > 0)
+        {
+            sRhoI_[i] = 1;
+        }
+    }
+}
+
+
+void Foam::sphCloud::rebuild(const bool removeOutside)
+{
+    const label n0 = size();
+
+    grid_.build(positions_);
+    const labelList& sorted = grid_.sortedIndices();
+
+    label n = 0;
+    if (removeOutside)
+    {
+        for (label k = 0; k < n0; ++k)
+        {
+            const label i = sorted[k];
+            if (domain_.contains(positions_[i]))
+            {
+                order_[n++] = i;
+            }
+        }
+        if (n < n0)
+        {
+            nRemoved_ += n0 - n;
+            Info<< "fluid: removed " << n0 - n
+                << " particles leaving the domain " << domain_
+                << " (total " << nRemoved_ << ')' << endl;
+        }
+    }
+    else
+    {
+        for (label k = 0; k < n0; ++k)
+        {
+            order_[k] = sorted[k];
+        }
+        n = n0;
+    }
+
+    permute(ids_, n);
+    permute(positions_, n);
+    permute(U_, n);
+    permute(rho_, n);
+    permute(p_, n);
+    permute(mass_, n);
+    permute(eps_, n);
+    permute(fInt_, n);
+    permute(dUdt_, n);
+    permute(drhodt_, n);
+    permute(dxsph_, n);
+    permute(dxsphNew_, n);
+    permute(wallClear_, n);
+
+    if (n < n0)
+    {
+        // The work arrays follow the particle count
+        dUdtNew_.setSize(n);
+        dxsphNew_.setSize(n);
+        resizePairData(n);
+        order_.setSize(n);
+    }
+
+    // Storage is now in cell order: the grid of the reordered points has
+    // sortedIndices() = identity, every row of cells is an index range
+    grid_.build(positions_);
+
+    if (n)
+    {
+        gridOrigin_ = positions_[0];
+        for (const point& p : positions_)
+        {
+            gridOrigin_ = min(gridOrigin_, p);
+        }
+
+        // The stencil of the pair loops relies on the grid's layout
+        // (origin at the lower corner of the points, x fastest)
+        const scalar gs = grid_.gridSize();
+        const labelVector& nc = grid_.nCells();
+        const point probe(gridOrigin_ + 0.5*gs*vector(1, 1, 1));
+        const label expect =
+            (nc.x() > 1 ? 1 : 0)
+          + (nc.y() > 1 ? nc.x() : 0)
+          + (nc.z() > 1 ? nc.x()*nc.y() : 0);
+        const point probe2
+        (
+            probe
+          + gs*vector(nc.x() > 1, nc.y() > 1, nc.z() > 1)
+        );
+        if (grid_.cellIndex(probe) != 0 || grid_.cellIndex(probe2) != expect)
+        {
+            FatalErrorInFunction
+                << "unexpected cellLinkedList layout: the fluid's stencil"
+                << " needs the grid origin at the lower corner of the points"
+                << abort(FatalError);
+        }
+    }
+
+    maxDisp_ = 0;
+    ++timings_.nRebuilds;
+}
+
+
+void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
+{
+    const label n = size();
+    const bool diffusion = deltaSPH_ > 0;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const point& x = positions_[i];
+        sx_[i] = x.x();
+        sy_[i] = x.y();
+        sz_[i] = x.z();
+
+        const vector u(U_[i] + dtPredict*dUdt_[i]);
+        sux_[i] = u.x();
+        suy_[i] = u.y();
+        suz_[i] = u.z();
+
+        const scalar r = rho_[i];
+        srho_[i] = r;
+        sInvRho_[i] = 1/r;
+        sm_[i] = mass_[i];
+        if (forces)
+        {
+            sP_[i] = eos_.p(r, eps_[i])/(r*r);
+        }
+        else if (diffusion)
+        {
+            sRhoI_[i] = r/eps_[i];
+        }
+    }
+}
+
+
+void Foam::sphCloud::calcDensityRates()
+{
+    const double t0 = now();
+    const bool diffusion = deltaSPH_ > 0;
+
+    if (isA<sphKernels::cubicSpline>(*kernel_))
+    {
+        const auto& k = refCast<const sphKernels::cubicSpline>(*kernel_);
+        diffusion ? densitySweep<sphKernels::cubicSpline, true>(k)
+                  : densitySweep<sphKernels::cubicSpline, false>(k);
+    }
+    else if (isA<sphKernels::wendlandC2>(*kernel_))
+    {
+        const auto& k = refCast<const sphKernels::wendlandC2>(*kernel_);
+        diffusion ? densitySweep<sphKernels::wendlandC2, true>(k)
+                  : densitySweep<sphKernels::wendlandC2, false>(k);
+    }
+    else
+    {
+        // Any other kernel: through its virtual functions
+        diffusion ? densitySweep<sphKernel, true>(*kernel_)
+                  : densitySweep<sphKernel, false>(*kernel_);
+    }
+
+    timings_.forces += now() - t0;
+}
+
+
+void Foam::sphCloud::calcForces()
+{
+    const double t0 = now();
+
+    if (isA<sphKernels::cubicSpline>(*kernel_))
+    {
+        forceSweep(refCast<const sphKernels::cubicSpline>(*kernel_));
+    }
+    else if (isA<sphKernels::wendlandC2>(*kernel_))
+    {
+        forceSweep(refCast<const sphKernels::wendlandC2>(*kernel_));
+    }
+    else
+    {
+        forceSweep(*kernel_);
+    }
+
+    const double t1 = now();
+    addWallForces();
+
+    timings_.forces += t1 - t0;
+    timings_.walls += now() - t1;
+}
+
+
+Foam::scalar Foam::sphCloud::wallDisplacement() const
+{
+    // Rigid motion: |U(x)| = |omega ^ x + U0| is convex in x, so its
+    // largest value over a wall is at a corner of the wall's box
+    scalar umax = 0;
+    for (const triSurfaceWall& w : walls_)
+    {
+        if (w.active() && w.moving())
+        {
+            const boundBox& bb = w.bounds();
+            for (const point& corner : bb.points()())
+            {
+                umax = max(umax, mag(w.velocity(corner)));
+            }
+        }
+    }
+    return 1.01*umax*time_.deltaTValue();
+}
+
+
+void Foam::sphCloud::addWallForces()
+{
+    if (walls_.empty())
+    {
+        return;
+    }
+
+    const label n = size();
+    const scalar r0 = wallForce_.r0();
+    const scalar queryR = r0 + wallSkin_;
+
+    label nThreads = 1;
+    #ifdef _OPENMP
+    nThreads = omp_get_max_threads();
+    #endif
+    if (contactBuffers_.size() < nThreads)
+    {
+        contactBuffers_.setSize(nThreads);
+    }
+
+    #pragma omp parallel
+    {
+        label thread = 0;
+        #ifdef _OPENMP
+        thread = omp_get_thread_num();
+        #endif
+        DynamicList<wallContact>& contacts = contactBuffers_[thread];
+
+        #pragma omp for schedule(dynamic, 512)
+        for (label i = 0; i < n; ++i)
+        {
+            // Nothing within r0 can have come closer than the cleared
+            // distance minus what both have moved since (wallClear_)
+            if (wallClear_[i] > r0)
+            {
+                continue;
+            }
+
+            contacts.clear();
+            walls_.findContacts(positions_[i], queryR, contacts);
+
+            scalar dMin = queryR;
+            vector f(Zero);
+            for (const wallContact& c : contacts)
+            {
+                dMin = min(dMin, c.distance);
+                f += wallForce_.f(c.distance)*c.normal;
+            }
+            wallClear_[i] = dMin;
+            dUdtNew_[i] += f;
+        }
+    }
+}
+
+
+
+
+Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
+{
+    const label n = size();
+    const scalar rho0 = eos_.rho0();
+
+    // A particle whose own state went bad is named before the neighbours
+    // it contaminated through the pair sums
+    label badState = labelMax;
+    label badNew = labelMax;
+
+    #pragma omp parallel for schedule(static) \
+        reduction(min:badState) reduction(min:badNew)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar ratio = rho_[i]/(eps_[i]*rho0);
+        if
+        (
+            !std::isfinite(ratio)
+         || !std::isfinite(magSqr(U_[i]) + magSqr(positions_[i]))
+        )
+        {
+            badState = min(badState, i);
+        }
+
+        if
+        (
+            !std::isfinite
+            (
+                magSqr(U_[i] + dtHalf*dUdtNew_[i]) + magSqr(dxsphNew_[i])
+            )
+         || ratio < rhoRatioMin_
+         || ratio > rhoRatioMax_
+        )
+        {
+            badNew = min(badNew, i);
+        }
+    }
+
+    if (badState != labelMax)
+    {
+        return badState;
+    }
+    return badNew == labelMax ? -1 : badNew;
+}
+
+
+void Foam::sphCloud::failStep(const label bad, const scalar dt)
+{
+    const scalar dtHalf = 0.5*dt;
+    const scalar rhoNew = rho_[bad];
+    const vector UNew(U_[bad] + dtHalf*dUdtNew_[bad]);
+    const point xNew(positions_[bad]);
+
+    // Undo the drifts, the density update and the first kick: the state
+    // at t - deltaT
+    const label n = size();
+    for (label i = 0; i < n; ++i)
+    {
+        positions_[i] -=
+            dtHalf*(U_[i] + dxsphNew_[i]) + dtHalf*(U_[i] + dxsph_[i]);
+        rho_[i] -= dt*drhodt_[i];
+        U_[i] -= dtHalf*dUdt_[i];
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+    }
+
+    const word lastGood(time_.timeName(time_.value() - dt));
+    writeFields(lastGood);
+
+    FatalErrorInFunction
+        << "fluid particle id " << ids_[bad] << " has a non-physical state"
+        << " at time " << time_.timeName() << ": position " << xNew
+        << ", U " << UNew << ", rho/(eps rho0) "
+        << rhoNew/(eps_[bad]*eos_.rho0())
+        << " (allowed densityRange " << rhoRatioMin_ << ' '
+        << rhoRatioMax_ << ")" << nl
+        << "    the state of the last good step, time " << lastGood
+        << ", is written to " << time_.path()/lastGood/name() << nl
+        << "    reduce the time step (timeStep coefficients, maxDeltaT)"
+        << " or check the walls and the initial fluid"
+        << exit(FatalError);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
+:
+    regIOobject
+    (
+        IOobject
+        (
+            "fluid",
+            runTime.timeName(),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    time_(runTime),
+    walls_(walls),
+    dict_
+    (
+        IOobject
+        (
+            "sphProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    dx_(0),
+    h_(0),
+    nu_(0),
+    xsphEps_(0),
+    eta2_(0),
+    deltaSPH_(0),
+    g_(Zero),
+    kernel_(),
+    eos_(dict_),
+    wallForce_
+    (
+        dict_.subOrEmptyDict("wallForce"),
+        sqr(eos_.maxVelocity()),
+        0.5*dict_.get<scalar>("dx")
+    ),
+    cflCoeff_(0.2),
+    viscousCoeff_(0.125),
+    forceCoeff_(0.25),
+    rhoRatioMin_(0.5),
+    rhoRatioMax_(2),
+    dampingEnd_(-GREAT),
+    dampingTimeScale_(1),
+    domain_(),
+    hasDomain_(false),
+    profiling_(false),
+    grid_(1),
+    gridOrigin_(Zero),
+    maxDisp_(0),
+    skin_(0),
+    wallSkin_(0),
+    searchList_(),
+    searchListValid_(false),
+    nRemoved_(0),
+    timings_(),
+    baseMemory_(memoryKB("VmRSS")),
+    vtk_(runTime, "fluid"),
+    contactBuffers_()
+{
+    readParameters();
+
+    const bool restart = readRestart();
+    if (!restart)
+    {
+        createInitialFluid();
+    }
+
+    resizeWork();
+    rebuild(false);
+
+    if (restart)
+    {
+        Info<< "fluid: " << size() << " particles read from "
+            << time_.timeName()/name() << endl;
+    }
+    else
+    {
+        updateRates();
+    }
+
+    Info<< "fluid: kernel " << kernel_->type() << ", dx " << dx_
+        << ", h " << h_ << ", rho0 " << eos_.rho0() << ", c " << eos_.c()
+        << ", gamma " << eos_.gamma() << ", nu " << nu_ << ", g " << g_
+        << nl
+        << "    wall force D " << wallForce_.D() << ", r0 "
+        << wallForce_.r0() << ", density diffusion "
+        << (deltaSPH_ > 0 ? "molteniColagrossi" : "none");
+    if (hasDomain_)
+    {
+        Info<< ", domain " << domain_;
+    }
+    Info<< nl << "    " << size() << " particles, mean neighbours "
+        << meanNeighbours() << ", maxDeltaT " << maxDeltaT() << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::sphCloud::~sphCloud()
+{
+    if (profiling_)
+    {
+        reportTimings(Info);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::cellLinkedList& Foam::sphCloud::cellList() const
+{
+    if (!searchList_.valid())
+    {
+        searchList_.reset(new cellLinkedList(kernel_->support()));
+        searchListValid_ = false;
+    }
+    if (!searchListValid_)
+    {
+        searchList_->build(positions_);
+        searchListValid_ = true;
+    }
+    return *searchList_;
+}
+
+
+Foam::scalar Foam::sphCloud::meanNeighbours() const
+{
+    const label n = size();
+    if (!n)
+    {
+        return 0;
+    }
+
+    const scalar support = kernel_->support();
+    const scalar s2 = sqr(support);
+    label total = 0;
+
+    #pragma omp parallel for schedule(static) reduction(+:total)
+    for (label i = 0; i < n; ++i)
+    {
+        const point& pi = positions_[i];
+        label count = 0;
+        forAllRanges
+        (
+            pi,
+            support + maxDisp_,
+            [&](const label b, const label e)
+            {
+                for (label j = b; j < e; ++j)
+                {
+                    if (j != i && magSqr(pi - positions_[j]) < s2)
+                    {
+                        ++count;
+                    }
+                }
+            }
+        );
+        total += count;
+    }
+
+    return scalar(total)/n;
+}
+
+
+Foam::scalar Foam::sphCloud::maxDeltaT() const
+{
+    const label n = size();
+    scalar u2Max = 0;
+    scalar a2Max = 0;
+
+    #pragma omp parallel for schedule(static) reduction(max:u2Max, a2Max)
+    for (label i = 0; i < n; ++i)
+    {
+        u2Max = max(u2Max, magSqr(U_[i]));
+        a2Max = max(a2Max, magSqr(dUdt_[i]));
+    }
+
+    scalar dt = cflCoeff_*h_/(eos_.c() + std::sqrt(u2Max));
+    if (a2Max > 0)
+    {
+        dt = min(dt, forceCoeff_*std::sqrt(h_/std::sqrt(a2Max)));
+    }
+    if (nu_ > 0)
+    {
+        dt = min(dt, viscousCoeff_*h_*h_/nu_);
+    }
+    return dt;
+}
+
+
+void Foam::sphCloud::updateRates()
+{
+    // Rates of the current state: XSPH for the first drift, acceleration
+    // for the first kick (the density rate is recomputed each step)
+    pack(0, false);
+    calcDensityRates();
+    dxsph_.swap(dxsphNew_);
+    pack(0, true);
+    calcForces();
+    dUdt_.swap(dUdtNew_);
+    searchListValid_ = false;
+}
+
+
+void Foam::sphCloud::evolve()
+{
+    const scalar dt = time_.deltaTValue();
+    const scalar dtHalf = 0.5*dt;
+    const label n0 = size();
+    searchListValid_ = false;
+
+    // Half kick and half drift
+    const double t0 = now();
+    const scalar wallDisp = wallDisplacement();
+    scalar maxStep = 0;
+    label nOutside = 0;
+
+    #pragma omp parallel for schedule(static) \
+        reduction(max:maxStep) reduction(+:nOutside)
+    for (label i = 0; i < n0; ++i)
+    {
+        U_[i] += dtHalf*dUdt_[i];
+        const vector d(dtHalf*(U_[i] + dxsph_[i]));
+        positions_[i] += d;
+
+        const scalar magD = mag(d);
+        maxStep = max(maxStep, magD);
+        wallClear_[i] -= magD + wallDisp;
+        if (hasDomain_ && !domain_.contains(positions_[i]))
+        {
+            ++nOutside;
+        }
+    }
+    maxDisp_ += maxStep;
+
+    // Neighbour search: rebuild when particles moved beyond the skin or
+    // left the domain
+    const double t1 = now();
+    if (nOutside || maxDisp_ > skin_)
+    {
+        rebuild(nOutside > 0);
+    }
+    pack(0, false);
+    const double t2 = now();
+
+    // Density and XSPH at the half step
+    calcDensityRates();
+
+    // Density update and second half drift
+    const double t3 = now();
+    const label n = size();
+    maxStep = 0;
+
+    #pragma omp parallel for schedule(static) reduction(max:maxStep)
+    for (label i = 0; i < n; ++i)
+    {
+        rho_[i] += dt*drhodt_[i];
+        const vector d(dtHalf*(U_[i] + dxsphNew_[i]));
+        positions_[i] += d;
+
+        const scalar magD = mag(d);
+        maxStep = max(maxStep, magD);
+        wallClear_[i] -= magD;
+    }
+    maxDisp_ += maxStep;
+    const double t4 = now();
+
+    // Forces at the new positions and density, the velocity predicted
+    pack(dtHalf, true);
+    const double t5 = now();
+    calcForces();
+
+    // Second half kick, after checking the state it gives
+    const double t6 = now();
+    const label bad = findBadParticle(dtHalf);
+    if (bad >= 0)
+    {
+        failStep(bad, dt);
+    }
+
+    const scalar damp =
+        time_.value() <= dampingEnd_ ? 1/(1 + dt/dampingTimeScale_) : 1;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        U_[i] = damp*(U_[i] + dtHalf*dUdtNew_[i]);
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+    }
+
+    dUdt_.swap(dUdtNew_);
+    dxsph_.swap(dxsphNew_);
+    const double t7 = now();
+
+    // At write times storage is reordered on the final positions, so a
+    // restart starts from the very same grid and order
+    if (time_.writeTime())
+    {
+        rebuild(false);
+    }
+    const double t8 = now();
+
+    timings_.integration += (t1 - t0) + (t4 - t3) + (t7 - t6);
+    timings_.search += (t2 - t1) + (t5 - t4) + (t8 - t7);
+    ++timings_.nSteps;
+    timings_.particleSteps += n;
+}
+
+
+// ************************************************************************* //

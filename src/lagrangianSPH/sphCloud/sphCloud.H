@@ -1,0 +1,594 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+Class
+    Foam::sphCloud
+
+Description
+    The fluid of dempsphFoam: weakly compressible SPH particles exactly as
+    the paper specifies (Markauskas, Kruggel-Emden & Scherer, section
+    "Governing equations of the fluid phase"), with the superficial density
+    rhoBar = eps rho_f and the fluid fraction eps carried through for the
+    DEM coupling (eps = 1 and fInt = 0 without grains):
+    \verbatim
+        D rhoBar_a/Dt = sum_b m_b u_ab . grad_a W_ab
+        D u_a/Dt      = - sum_b m_b (p_a/rhoBar_a^2 + p_b/rhoBar_b^2) grad_a W_ab
+                        + sum_b m_b nu (rhoBar_a + rhoBar_b)/(rhoBar_a rhoBar_b)
+                              (r_ab . grad_a W_ab)/(r_ab^2 + delta^2) u_ab
+                        + g + fInt_a/m_a + f_wall
+        p             = rho0 c^2/gamma [(rhoBar/(eps rho0))^gamma - 1]
+        d r_a/dt      = u_a + eps_XSPH sum_b m_b/rhoHat_ab (u_b - u_a) W_ab
+    \endverbatim
+    delta = 0.1 h (Morris et al. 1997), rhoHat_ab = (rhoBar_a + rhoBar_b)/2,
+    f_wall the repulsive force of Monaghan (1994) against the STL walls,
+    and optionally the density diffusion of Molteni & Colagrossi (2009),
+    off by default.
+
+    Time integration: Stoermer-Verlet (kick-drift-kick) with the density
+    drifting like a position, which makes the coupled velocity-density
+    (acoustic) system symplectic, neutrally stable and second order:
+    \verbatim
+        u(n+1/2)   = u_n + dt/2 a_n
+        r(n+1/2)   = r_n + dt/2 (u(n+1/2) + xsph_n)
+        Drho, xsph at (r(n+1/2), u(n+1/2))              density sweep
+        rho(n+1)   = rho_n + dt Drho
+        r(n+1)     = r(n+1/2) + dt/2 (u(n+1/2) + xsph)
+        a(n+1)     at (r(n+1), rho(n+1), u(n+1/2) + dt/2 a_n)   force sweep
+        u(n+1)     = u(n+1/2) + dt/2 a(n+1)
+    \endverbatim
+    A single sweep per step that evaluates the pressure force and the
+    continuity rate from the same state (the predicted leapfrog) is Heun's
+    method for the acoustic waves and amplifies them by about
+    (omega dt)^4/4 per step: a column at rest does not stay at rest.  The
+    two sweeps share the neighbour search and each carries only its own
+    terms.  The rates a_n and xsph_n are part of the restart state, so a
+    restarted run continues bit for bit.  The time-step limit (maxDeltaT)
+    combines the acoustic CFL, viscous and force criteria.
+
+    Neighbour search: particles are binned into a cellLinkedList of cells
+    about h (half the kernel support), particle storage is reordered into
+    cell order at each rebuild (so every row of cells is a contiguous index
+    range and the inner loops are unit-stride and vectorise), and the
+    list is rebuilt only when the particles have moved further than a skin
+    since (a Verlet-list idea without the list: no per-pair memory).  Pair
+    loops gather over each particle's neighbours, so the result does not
+    depend on the number of OpenMP threads.  Storage order changes inside
+    evolve(): use ids() to follow particles.
+
+    Robustness: particles leaving the domain box are removed and counted;
+    a NaN or a density outside densityRange writes the state at the start
+    of the failing step and stops with the time and the particle id.
+
+Usage
+    constant/sphProperties:
+    \verbatim
+    kernel          cubicSpline;    // cubicSpline | wendlandC2
+    dx              0.02;           // lattice spacing of the initial fluid
+    hdx             1.3;            // h = hdx dx
+    rho0            1000;
+    nu              1e-6;           // kinematic viscosity
+    gamma           1;              // Tait exponent (optional, 1)
+    maxVelocity     4;              // c = 10 maxVelocity, or give c
+    xsph            0.5;            // optional
+    viscosityDelta  0.1;            // delta/h (optional)
+
+    wallForce       { D 19.6; r0 0.01; }  // optional: D u_max^2, r0 dx/2
+    densityDiffusion { type none; }                 // or molteniColagrossi; delta 0.1;
+    timeStep        { CFL 0.2; viscous 0.125; force 0.25; }   // optional
+    neighbourSearch { skin 0.2; cellFactor 0.5; }   // optional (skin in h)
+    domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
+    densityRange    (0.5 2);        // optional: rho/(eps rho0) allowed
+    damping         { endTime 0.3; timeScale 0.02; } // optional settling
+    profiling       false;          // optional: time split at write times
+
+    initialFluid
+    {
+        column
+        {
+            type        box;        // any particleRegion
+            min         (0 0 0);
+            max         (0.2 0.3 0.4);
+            U           (0 0 0);    // optional
+            hydrostatic true;       // optional: rho from the weight above
+        }
+    }
+    \endverbatim
+
+    Restart fields (written at write times, full precision):
+    <time>/fluid/{positions, U, rho, p, mass, eps, id, dUdt, drhodt, dxsph}.
+    VTK: VTK/fluid_<timeIndex>.vtp with U, rho, p, eps, id.
+
+SourceFiles
+    sphCloud.C
+    sphCloudI.H
+    sphCloudIO.C
+    sphCloudTemplates.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphCloud_H
+#define sphCloud_H
+
+#include "regIOobject.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "pointField.H"
+#include "scalarField.H"
+#include "vectorField.H"
+#include "labelList.H"
+#include "boundBox.H"
+#include "Switch.H"
+#include "Pair.H"
+#include "cellLinkedList.H"
+#include "wallList.H"
+#include "vtkParticleWriter.H"
+#include "sphKernel.H"
+#include "taitEquationOfState.H"
+#include "monaghanWallForce.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class sphCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphCloud
+:
+    public regIOobject
+{
+public:
+
+    //- Lanes of the pair-loop chunks (8 doubles: one AVX-512 register)
+    static constexpr label simdWidth = 8;
+
+    //- Wall-clock time split of evolve(), seconds
+    struct timings
+    {
+        scalar search = 0;          //- binning, reordering, packing
+        scalar forces = 0;          //- pair loops
+        scalar walls = 0;           //- wall forces
+        scalar integration = 0;     //- kicks, drift, checks
+        scalar output = 0;          //- restart fields and VTK
+        label nSteps = 0;           //- steps advanced
+        scalar particleSteps = 0;   //- sum over steps of the particle count
+        label nRebuilds = 0;        //- neighbour-search rebuilds
+
+        scalar total() const
+        {
+            return search + forces + walls + integration + output;
+        }
+    };
+
+
+private:
+
+    // Private Data
+
+        //- Time
+        const Time& time_;
+
+        //- Walls (Monaghan force)
+        const wallList& walls_;
+
+        //- constant/sphProperties
+        const IOdictionary dict_;
+
+
+        // Model parameters
+
+            //- Initial lattice spacing
+            scalar dx_;
+
+            //- Smoothing length
+            scalar h_;
+
+            //- Kinematic viscosity
+            scalar nu_;
+
+            //- XSPH coefficient
+            scalar xsphEps_;
+
+            //- (delta h)^2 of the Morris viscosity
+            scalar eta2_;
+
+            //- Molteni-Colagrossi coefficient (0 = off)
+            scalar deltaSPH_;
+
+            //- Gravity
+            vector g_;
+
+            //- Kernel
+            autoPtr<sphKernel> kernel_;
+
+            //- Equation of state
+            taitEquationOfState eos_;
+
+            //- Wall force
+            monaghanWallForce wallForce_;
+
+            //- Time-step coefficients
+            scalar cflCoeff_;
+            scalar viscousCoeff_;
+            scalar forceCoeff_;
+
+            //- Allowed range of rho/(eps rho0)
+            scalar rhoRatioMin_;
+            scalar rhoRatioMax_;
+
+            //- Settling: velocity relaxation until dampingEnd_
+            scalar dampingEnd_;
+            scalar dampingTimeScale_;
+
+            //- Particles outside are removed (if hasDomain_)
+            boundBox domain_;
+            bool hasDomain_;
+
+            //- Print the time split at write times
+            bool profiling_;
+
+
+        // Particle data (storage in cell order, see ids())
+
+            //- Global particle ids
+            labelList ids_;
+
+            //- Positions
+            pointField positions_;
+
+            //- Velocities
+            vectorField U_;
+
+            //- Superficial densities
+            scalarField rho_;
+
+            //- Pressures
+            scalarField p_;
+
+            //- Masses
+            scalarField mass_;
+
+            //- Fluid fractions (set by the coupling)
+            scalarField eps_;
+
+            //- Interaction forces (set by the coupling)
+            vectorField fInt_;
+
+            //- Rates: acceleration of the last force sweep, density rate and
+            //  XSPH velocity correction of the last density sweep
+            vectorField dUdt_;
+            scalarField drhodt_;
+            vectorField dxsph_;
+
+            //- Rates being evaluated (swapped with the above)
+            vectorField dUdtNew_;
+            vectorField dxsphNew_;
+
+            //- Lower bound of the distance to the nearest wall (a cache
+            //  that spares most particles the wall query)
+            scalarField wallClear_;
+
+
+        // Pair-loop data (unit-stride copies of the predicted state)
+
+            scalarField sx_, sy_, sz_;
+            scalarField sux_, suy_, suz_;
+            scalarField srho_, sInvRho_, sP_, sm_;
+
+            //- Intrinsic density rhoBar/eps (density diffusion only)
+            scalarField sRhoI_;
+
+            //- Work list for reordering
+            labelList order_;
+
+
+        // Neighbour search
+
+            //- Grid of the pair loops (cells ~ h)
+            cellLinkedList grid_;
+
+            //- Lower corner of grid_
+            point gridOrigin_;
+
+            //- Bound on the displacement of any particle since the grid
+            //  was built
+            scalar maxDisp_;
+
+            //- Rebuild when maxDisp_ exceeds skin_
+            scalar skin_;
+
+            //- Extra range of the wall queries
+            scalar wallSkin_;
+
+            //- Cell list of support-sized cells on the current positions,
+            //  for the coupling's cross queries (built on demand)
+            mutable autoPtr<cellLinkedList> searchList_;
+            mutable bool searchListValid_;
+
+
+        // Statistics and output
+
+            //- Particles removed for leaving the domain
+            label nRemoved_;
+
+            //- Time split (output is timed in the const write)
+            mutable timings timings_;
+
+            //- Resident memory before the particles were allocated, kB
+            label baseMemory_;
+
+            //- VTK writer
+            mutable vtkParticleWriter vtk_;
+
+            //- Per-thread wall-contact buffers
+            mutable List<DynamicList<wallContact>> contactBuffers_;
+
+
+    // Private Member Functions
+
+        //- Read the model parameters
+        void readParameters();
+
+        //- Fill the initial fluid from the initialFluid dictionary
+        void createInitialFluid();
+
+        //- Read the restart fields of the start time; false if absent
+        bool readRestart();
+
+        //- Size the per-particle work arrays to the particle count
+        void resizeWork();
+
+        //- Size (and pad) the pair-loop arrays
+        void resizePairData(const label n);
+
+        //- Bin the particles, drop those outside the domain (if asked),
+        //  reorder storage into cell order and rebuild the grid
+        void rebuild(const bool removeOutside);
+
+        //- Call f(begin, end) for each index range of grid cells that may
+        //  hold a particle within R of p (binned positions are at most
+        //  maxDisp_ from the current ones; R includes it)
+        template<class RangeFunction>
+        inline void forAllRanges
+        (
+            const point& p,
+            const scalar R,
+            RangeFunction&& f
+        ) const;
+
+        //- Permute (and shrink) a field by order_[0..n)
+        template<class Type>
+        void permute(List<Type>& f, const label n);
+
+        //- Fill the pair-loop arrays: positions, the velocity U +
+        //  dtPredict dUdt, the density (and for the force sweep the
+        //  pressure terms), with padding past the last particle
+        void pack(const scalar dtPredict, const bool forces);
+
+        //- Continuity and XSPH sweep: drhodt_ and dxsphNew_
+        template<class Kernel, bool DensityDiffusion>
+        void densitySweep(const Kernel& kernel);
+
+        //- Pressure and viscous sweep: dUdtNew_ (with gravity and fInt)
+        template<class Kernel>
+        void forceSweep(const Kernel& kernel);
+
+        //- Dispatch a sweep on the kernel type
+        void calcDensityRates();
+        void calcForces();
+
+        //- Add the Monaghan wall forces to dUdtNew_
+        void addWallForces();
+
+        //- Bound on the displacement of the moving walls in this step
+        scalar wallDisplacement() const;
+
+        //- Index of the first particle with a bad state, -1 if none
+        label findBadParticle(const scalar dtHalf) const;
+
+        //- Undo this step (kick, drifts, density), write the state and
+        //  stop
+        void failStep(const label bad, const scalar dt);
+
+        //- Write the restart fields to a time folder
+        void writeFields(const word& timeName) const;
+
+        //- Write the VTK file of the current time
+        void writeVTK() const;
+
+        //- Resident memory, kB (VmRSS or VmHWM of /proc/self/status)
+        static label memoryKB(const word& key);
+
+        //- Wall-clock seconds (steady clock)
+        static double now();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("sphCloud");
+
+
+    // Constructors
+
+        //- Construct from constant/sphProperties and either the restart
+        //  fields of the start time or the initial fluid of the dictionary
+        sphCloud(const Time& runTime, const wallList& walls);
+
+        //- No copy construct
+        sphCloud(const sphCloud&) = delete;
+
+        //- No copy assignment
+        void operator=(const sphCloud&) = delete;
+
+
+    //- Destructor
+    virtual ~sphCloud();
+
+
+    // Member Functions
+
+        // Access
+
+            //- Number of particles
+            inline label size() const;
+
+            //- Global particle ids (stable; storage order is not)
+            inline const labelList& ids() const;
+
+            //- Positions
+            inline const pointField& positions() const;
+
+            //- Velocities
+            inline const vectorField& U() const;
+
+            //- Velocities, writable (initial conditions, tests; call
+            //  updateRates() after editing the state)
+            inline vectorField& U();
+
+            //- Superficial densities
+            inline const scalarField& rho() const;
+
+            //- Superficial densities, writable (see U())
+            inline scalarField& rho();
+
+            //- Pressures
+            inline const scalarField& p() const;
+
+            //- Masses
+            inline const scalarField& mass() const;
+
+            //- Fluid fractions
+            inline const scalarField& eps() const;
+
+            //- Fluid fractions, set by the coupling before evolve()
+            inline scalarField& eps();
+
+            //- Interaction forces on the fluid particles
+            inline const vectorField& fInt() const;
+
+            //- Interaction forces, set by the coupling before evolve()
+            inline vectorField& fInt();
+
+            //- Acceleration of the last evaluation
+            inline const vectorField& dUdt() const;
+
+            //- Density rate of the last evaluation
+            inline const scalarField& drhodt() const;
+
+            //- Smoothing length
+            inline scalar h() const;
+
+            //- Initial particle spacing
+            inline scalar dx() const;
+
+            //- Reference density
+            inline scalar rho0() const;
+
+            //- Speed of sound
+            inline scalar c() const;
+
+            //- Kinematic viscosity
+            inline scalar nu() const;
+
+            //- Gravity
+            inline const vector& g() const;
+
+            //- Kernel
+            inline const sphKernel& kernel() const;
+
+            //- Equation of state
+            inline const taitEquationOfState& eos() const;
+
+            //- Particles removed so far for leaving the domain
+            inline label nRemoved() const;
+
+            //- Time split of evolve()
+            inline const timings& timing() const;
+
+            //- Cell list of the current positions with cells of the kernel
+            //  support (for cross queries of the coupling; rebuilt on the
+            //  first call after the particles moved)
+            const cellLinkedList& cellList() const;
+
+            //- Mean number of neighbours within the support (O(N) pass)
+            scalar meanNeighbours() const;
+
+
+        // Evolution
+
+            //- Largest stable time step: acoustic CFL, viscous and force
+            //  criteria
+            scalar maxDeltaT() const;
+
+            //- Advance from t - deltaT to t (call after ++runTime)
+            void evolve();
+
+            //- Recompute the rates at the current state (after editing it)
+            void updateRates();
+
+
+        // Write
+
+            //- Print a summary line (particles, velocities, densities)
+            void report(Ostream& os) const;
+
+            //- Print the time split and the memory use
+            void reportTimings(Ostream& os) const;
+
+            //- Write the restart fields and the VTK file
+            virtual bool writeObject
+            (
+                IOstream::streamFormat fmt,
+                IOstream::versionNumber ver,
+                IOstream::compressionType cmp,
+                const bool valid
+            ) const;
+
+            //- Not used (fields are written separately)
+            virtual bool writeData(Ostream&) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "sphCloudI.H"
+
+#ifdef NoRepository
+    #include "sphCloudTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,244 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+\*---------------------------------------------------------------------------*/
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class RangeFunction>
+inline void Foam::sphCloud::forAllRanges
+(
+    const point& p,
+    const scalar R,
+    RangeFunction&& f
+) const
+{
+    const labelVector& nc = grid_.nCells();
+    const labelList& cellStart = grid_.cellStart();
+    const scalar gs = grid_.gridSize();
+    const scalar invGs = 1/gs;
+    const scalar R2 = R*R;
+
+    // Cell of a coordinate relative to the origin, clamped to the grid
+    auto cellOf = [invGs](const scalar v, const label nMax)
+    {
+        const scalar c = std::floor(v*invGs);
+        return c < 0 ? label(0) : (c >= nMax ? nMax - 1 : label(c));
+    };
+
+    const vector rel(p - gridOrigin_);
+
+    const label k0 = cellOf(rel.z() - R, nc.z());
+    const label k1 = cellOf(rel.z() + R, nc.z());
+    const label j0 = cellOf(rel.y() - R, nc.y());
+    const label j1 = cellOf(rel.y() + R, nc.y());
+
+    for (label k = k0; k <= k1; ++k)
+    {
+        // Distance from p to the slab of cell layer k
+        const scalar zLo = k*gs - rel.z();
+        const scalar dz = max(max(zLo, -zLo - gs), scalar(0));
+        const scalar remZ = R2 - dz*dz;
+        if (remZ < 0)
+        {
+            continue;
+        }
+
+        for (label j = j0; j <= j1; ++j)
+        {
+            const scalar yLo = j*gs - rel.y();
+            const scalar dy = max(max(yLo, -yLo - gs), scalar(0));
+            const scalar rem = remZ - dy*dy;
+            if (rem < 0)
+            {
+                continue;
+            }
+
+            // Only the cells of the row that the sphere's chord reaches
+            const scalar rx = std::sqrt(rem);
+            const label i0 = cellOf(rel.x() - rx, nc.x());
+            const label i1 = cellOf(rel.x() + rx, nc.x());
+            const label row = nc.x()*(j + nc.y()*k);
+
+            f(cellStart[row + i0], cellStart[row + i1 + 1]);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+inline Foam::label Foam::sphCloud::size() const
+{
+    return positions_.size();
+}
+
+
+inline const Foam::labelList& Foam::sphCloud::ids() const
+{
+    return ids_;
+}
+
+
+inline const Foam::pointField& Foam::sphCloud::positions() const
+{
+    return positions_;
+}
+
+
+inline const Foam::vectorField& Foam::sphCloud::U() const
+{
+    return U_;
+}
+
+
+inline Foam::vectorField& Foam::sphCloud::U()
+{
+    return U_;
+}
+
+
+inline const Foam::scalarField& Foam::sphCloud::rho() const
+{
+    return rho_;
+}
+
+
+inline Foam::scalarField& Foam::sphCloud::rho()
+{
+    return rho_;
+}
+
+
+inline const Foam::scalarField& Foam::sphCloud::p() const
+{
+    return p_;
+}
+
+
+inline const Foam::scalarField& Foam::sphCloud::mass() const
+{
+    return mass_;
+}
+
+
+inline const Foam::scalarField& Foam::sphCloud::eps() const
+{
+    return eps_;
+}
+
+
+inline Foam::scalarField& Foam::sphCloud::eps()
+{
+    return eps_;
+}
+
+
+inline const Foam::vectorField& Foam::sphCloud::fInt() const
+{
+    return fInt_;
+}
+
+
+inline Foam::vectorField& Foam::sphCloud::fInt()
+{
+    return fInt_;
+}
+
+
+inline const Foam::vectorField& Foam::sphCloud::dUdt() const
+{
+    return dUdt_;
+}
+
+
+inline const Foam::scalarField& Foam::sphCloud::drhodt() const
+{
+    return drhodt_;
+}
+
+
+inline Foam::scalar Foam::sphCloud::h() const
+{
+    return h_;
+}
+
+
+inline Foam::scalar Foam::sphCloud::dx() const
+{
+    return dx_;
+}
+
+
+inline Foam::scalar Foam::sphCloud::rho0() const
+{
+    return eos_.rho0();
+}
+
+
+inline Foam::scalar Foam::sphCloud::c() const
+{
+    return eos_.c();
+}
+
+
+inline Foam::scalar Foam::sphCloud::nu() const
+{
+    return nu_;
+}
+
+
+inline const Foam::vector& Foam::sphCloud::g() const
+{
+    return g_;
+}
+
+
+inline const Foam::sphKernel& Foam::sphCloud::kernel() const
+{
+    return *kernel_;
+}
+
+
+inline const Foam::taitEquationOfState& Foam::sphCloud::eos() const
+{
+    return eos_;
+}
+
+
+inline Foam::label Foam::sphCloud::nRemoved() const
+{
+    return nRemoved_;
+}
+
+
+inline const Foam::sphCloud::timings& Foam::sphCloud::timing() const
+{
+    return timings_;
+}
+
+
+// ************************************************************************* //

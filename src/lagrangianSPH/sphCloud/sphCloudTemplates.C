@@ -1,0 +1,254 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+Description
+    The pair sweeps of sphCloud.
+
+    Each particle i gathers over the index ranges of its cell stencil
+    (forAllRanges) in chunks of simdWidth neighbours: the chunk loop has a
+    fixed trip count and no reduction, so it compiles to one vector pass
+    (AVX-512: 8 doubles) with the sums kept per lane until the particle
+    is done; lanes past the end of a range are masked by index, pairs
+    beyond the support and the self pair contribute exact zeros.  The
+    pair-loop arrays are padded by simdWidth so that a chunk may read past
+    the last particle.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class Type>
+void Foam::sphCloud::permute(List<Type>& f, const label n)
+{
+    // Gather through a temporary (rebuilds are rare next to steps)
+    List<Type> tmp(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < n; ++k)
+    {
+        tmp[k] = f[order_[k]];
+    }
+    f.transfer(tmp);
+}
+
+
+template<class Kernel, bool DensityDiffusion>
+void Foam::sphCloud::densitySweep(const Kernel& kernel)
+{
+    const label n = size();
+    const scalar R = kernel.support() + maxDisp_;
+    const scalar bigR2 = 4*sqr(kernel.support());
+
+    const scalar xsphEps = xsphEps_;
+    const scalar ddCoeff = 2*deltaSPH_*h_*eos_.c();
+    const scalar eta2 = eta2_;
+
+    const scalar* __restrict__ x = sx_.cdata();
+    const scalar* __restrict__ y = sy_.cdata();
+    const scalar* __restrict__ z = sz_.cdata();
+    const scalar* __restrict__ ux = sux_.cdata();
+    const scalar* __restrict__ uy = suy_.cdata();
+    const scalar* __restrict__ uz = suz_.cdata();
+    const scalar* __restrict__ rho = srho_.cdata();
+    const scalar* __restrict__ invRho = sInvRho_.cdata();
+    const scalar* __restrict__ m = sm_.cdata();
+    const scalar* __restrict__ rhoI = DensityDiffusion ? sRhoI_.cdata() : rho;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar xi = x[i];
+        const scalar yi = y[i];
+        const scalar zi = z[i];
+        const scalar uxi = ux[i];
+        const scalar uyi = uy[i];
+        const scalar uzi = uz[i];
+        const scalar rhoi = rho[i];
+        const scalar rhoIi = rhoI[i];
+
+        scalar sR[simdWidth] = {};
+        scalar sD[simdWidth] = {};
+        scalar sVx[simdWidth] = {};
+        scalar sVy[simdWidth] = {};
+        scalar sVz[simdWidth] = {};
+
+        forAllRanges
+        (
+            point(xi, yi, zi),
+            R,
+            [&](const label b, const label e)
+            {
+                for (label j0 = b; j0 < e; j0 += simdWidth)
+                {
+                    #pragma omp simd
+                    for (label l = 0; l < simdWidth; ++l)
+                    {
+                        const label j = j0 + l;
+                        const scalar dx = xi - x[j];
+                        const scalar dy = yi - y[j];
+                        const scalar dz = zi - z[j];
+                        const scalar r2raw = dx*dx + dy*dy + dz*dz;
+                        const scalar r2 = j < e ? r2raw : bigR2;
+
+                        scalar w, f;
+                        kernel.evaluate(r2, w, f);
+
+                        const scalar mj = m[j];
+                        const scalar uxab = uxi - ux[j];
+                        const scalar uyab = uyi - uy[j];
+                        const scalar uzab = uzi - uz[j];
+
+                        // Continuity: m_b u_ab . grad_a W_ab
+                        sR[l] += mj*f*(uxab*dx + uyab*dy + uzab*dz);
+
+                        // XSPH: m_b/rhoHat_ab (u_b - u_a) W_ab
+                        const scalar xc = 2*mj*w/(rhoi + rho[j]);
+                        sVx[l] -= xc*uxab;
+                        sVy[l] -= xc*uyab;
+                        sVz[l] -= xc*uzab;
+
+                        if (DensityDiffusion)
+                        {
+                            // Molteni-Colagrossi: 2 V_b (rho_a - rho_b)
+                            //   (r_ab . grad_a W_ab)/(r_ab^2 + delta^2)
+                            sD[l] +=
+                                (rhoIi - rhoI[j])*mj*invRho[j]
+                               *f*r2/(r2 + eta2);
+                        }
+                    }
+                }
+            }
+        );
+
+        scalar sumR = 0, sumD = 0, vx = 0, vy = 0, vz = 0;
+        for (label l = 0; l < simdWidth; ++l)
+        {
+            sumR += sR[l];
+            sumD += sD[l];
+            vx += sVx[l];
+            vy += sVy[l];
+            vz += sVz[l];
+        }
+
+        drhodt_[i] =
+            DensityDiffusion ? sumR + ddCoeff*eps_[i]*sumD : sumR;
+        dxsphNew_[i] = xsphEps*vector(vx, vy, vz);
+    }
+}
+
+
+template<class Kernel>
+void Foam::sphCloud::forceSweep(const Kernel& kernel)
+{
+    const label n = size();
+    const scalar R = kernel.support() + maxDisp_;
+    const scalar bigR2 = 4*sqr(kernel.support());
+
+    const scalar nu = nu_;
+    const scalar eta2 = eta2_;
+    const vector g = g_;
+
+    const scalar* __restrict__ x = sx_.cdata();
+    const scalar* __restrict__ y = sy_.cdata();
+    const scalar* __restrict__ z = sz_.cdata();
+    const scalar* __restrict__ ux = sux_.cdata();
+    const scalar* __restrict__ uy = suy_.cdata();
+    const scalar* __restrict__ uz = suz_.cdata();
+    const scalar* __restrict__ invRho = sInvRho_.cdata();
+    const scalar* __restrict__ P = sP_.cdata();
+    const scalar* __restrict__ m = sm_.cdata();
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar xi = x[i];
+        const scalar yi = y[i];
+        const scalar zi = z[i];
+        const scalar uxi = ux[i];
+        const scalar uyi = uy[i];
+        const scalar uzi = uz[i];
+        const scalar invRhoi = invRho[i];
+        const scalar Pi = P[i];
+
+        scalar sAx[simdWidth] = {};
+        scalar sAy[simdWidth] = {};
+        scalar sAz[simdWidth] = {};
+
+        forAllRanges
+        (
+            point(xi, yi, zi),
+            R,
+            [&](const label b, const label e)
+            {
+                for (label j0 = b; j0 < e; j0 += simdWidth)
+                {
+                    #pragma omp simd
+                    for (label l = 0; l < simdWidth; ++l)
+                    {
+                        const label j = j0 + l;
+                        const scalar dx = xi - x[j];
+                        const scalar dy = yi - y[j];
+                        const scalar dz = zi - z[j];
+                        const scalar r2raw = dx*dx + dy*dy + dz*dz;
+                        const scalar r2 = j < e ? r2raw : bigR2;
+
+                        scalar w, f;
+                        kernel.evaluate(r2, w, f);
+
+                        const scalar mj = m[j];
+
+                        // Pressure: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W
+                        const scalar pc = -mj*(Pi + P[j])*f;
+
+                        // Morris: m_b nu (1/rho_a + 1/rho_b)
+                        //         (r_ab . grad_a W_ab)/(r_ab^2 + delta^2) u_ab
+                        const scalar vc =
+                            mj*nu*(invRhoi + invRho[j])*f*r2/(r2 + eta2);
+
+                        sAx[l] += pc*dx + vc*(uxi - ux[j]);
+                        sAy[l] += pc*dy + vc*(uyi - uy[j]);
+                        sAz[l] += pc*dz + vc*(uzi - uz[j]);
+                    }
+                }
+            }
+        );
+
+        scalar ax = 0, ay = 0, az = 0;
+        for (label l = 0; l < simdWidth; ++l)
+        {
+            ax += sAx[l];
+            ay += sAy[l];
+            az += sAz[l];
+        }
+
+        dUdtNew_[i] = vector(ax, ay, az) + g + fInt_[i]/mass_[i];
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,419 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+Description
+    Tests of the SPH fluid (sphCloud): zero viscous force for a rigid
+    translation, momentum conservation of the pair forces, thread-count
+    independence, restart equivalence, removal of particles that leave the
+    domain, the NaN/density check, and bad input.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+
+#include "sphTestCase.H"
+#include "cubicSpline.H"
+#include <random>
+
+#ifdef _OPENMP
+    #include <omp.h>
+#endif
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Perturb velocities and densities of a cloud (then updateRates())
+void randomise(sphCloud& fluid, const scalar du, const scalar drho)
+{
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> u(-1, 1);
+    forAll(fluid.U(), i)
+    {
+        fluid.U()[i] = du*vector(u(gen), u(gen), u(gen));
+        fluid.rho()[i] = fluid.rho0()*(1 + drho*u(gen));
+    }
+    fluid.updateRates();
+}
+
+
+const std::string tankWalls("tank { file \"tank.stl\"; }");
+
+//- A small dam break in a closed tank (walls in constant/triSurface)
+fileName damBreakCase(const label writeInterval, const std::string& from)
+{
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "wallForce { D 5; }",
+                "min (0 0 0); max (0.05 0.04 0.1);"
+            ),
+            vector(0, 0, -9.81),
+            1e-4,
+            writeInterval,
+            from
+        )
+    );
+    sphTest::writeBoxStl
+    (
+        dir/"constant"/"triSurface"/"tank.stl",
+        point(-0.005, -0.005, -0.005),
+        point(0.2, 0.045, 0.2),
+        false
+    );
+    return dir;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+TEST(sphCloud, createsLatticeFromDictionary)
+{
+    const fileName dir(sphTest::makeCase(sphTest::fluidDict()));
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+
+    // 0.1 x 0.08 x 0.12 at dx 0.01
+    EXPECT_EQ(fluid.size(), 10*8*12);
+    EXPECT_EQ(fluid.name(), word("fluid"));
+    EXPECT_DOUBLE_EQ(fluid.h(), 0.013);
+    EXPECT_DOUBLE_EQ(fluid.c(), 15);
+    EXPECT_DOUBLE_EQ(fluid.mass()[0], 1000*1e-6);
+    EXPECT_TRUE(runTime->foundObject<sphCloud>("fluid"));
+
+    // Global ids are a permutation of 0..N-1
+    labelList ids(fluid.ids());
+    Foam::sort(ids);
+    forAll(ids, i)
+    {
+        EXPECT_EQ(ids[i], i);
+    }
+
+    // Uncoupled: eps = 1, no interaction force, at rest with p = 0
+    EXPECT_EQ(min(fluid.eps()), 1);
+    EXPECT_EQ(max(mag(fluid.fInt())), 0);
+    EXPECT_EQ(max(mag(fluid.p())), 0);
+}
+
+
+TEST(sphCloud, rigidTranslationHasNoViscousForce)
+{
+    // Uniform velocity: u_ab = 0, so the Morris term must vanish exactly
+    // whatever nu, also with a non-uniform pressure field
+    scalarField dUdtNu[2];
+    const char* nus[2] = {"nu 0;", "nu 0.01;"};
+    for (label k = 0; k < 2; ++k)
+    {
+        std::string d(sphTest::fluidDict());
+        d.replace(d.find("nu 1e-6;"), 8, nus[k]);
+        const fileName dir(sphTest::makeCase(d));
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+        sphCloud fluid(*runTime, *walls);
+
+        randomise(fluid, 0, 0.01);
+        const vector U0(0.7, -0.3, 1.1);
+        fluid.U() = U0;
+        fluid.updateRates();
+
+        // Continuity sees no relative velocity either
+        EXPECT_EQ(max(mag(fluid.drhodt())), 0);
+
+        dUdtNu[k].setSize(3*fluid.size());
+        forAll(fluid.dUdt(), i)
+        {
+            for (direction c = 0; c < 3; ++c)
+            {
+                dUdtNu[k][3*i + c] = fluid.dUdt()[i][c];
+            }
+        }
+    }
+    EXPECT_GT(max(mag(dUdtNu[0])), 1);     // pressure forces do act
+    EXPECT_EQ(max(mag(dUdtNu[1] - dUdtNu[0])), 0);
+}
+
+
+TEST(sphCloud, pairForcesConserveMomentum)
+{
+    for (const char* kernel : {"cubicSpline", "wendlandC2"})
+    {
+        SCOPED_TRACE(kernel);
+        std::string d(sphTest::fluidDict(kernel));
+        d.replace(d.find("nu 1e-6;"), 8, "nu 0.05;");
+        const fileName dir(sphTest::makeCase(d));
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+        sphCloud fluid(*runTime, *walls);
+
+        randomise(fluid, 1, 0.02);
+
+        // Without gravity, walls or coupling the pair forces sum to zero
+        vector total(Zero);
+        scalar scale = 0;
+        forAll(fluid.dUdt(), i)
+        {
+            total += fluid.mass()[i]*fluid.dUdt()[i];
+            scale += fluid.mass()[i]*mag(fluid.dUdt()[i]);
+        }
+        EXPECT_GT(scale, 0);
+        EXPECT_LT(mag(total), 1e-12*scale);
+
+        // The density rate of a rigid rotation is zero to first order,
+        // of a random field not, and is finite
+        EXPECT_TRUE(std::isfinite(sum(fluid.drhodt())));
+    }
+}
+
+
+TEST(sphCloud, threadCountIndependent)
+{
+#ifdef _OPENMP
+    const int nThreads0 = omp_get_max_threads();
+    List<vectorField> X(2), U(2);
+    List<scalarField> R(2);
+    List<labelList> I(2);
+
+    for (int t = 0; t < 2; ++t)
+    {
+        omp_set_num_threads(t + 1);
+        const fileName dir(damBreakCase(1000000, "startTime"));
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        autoPtr<wallList> walls
+        (
+            sphTest::makeWalls(*runTime, tankWalls)
+        );
+        sphCloud fluid(*runTime, *walls);
+        for (label s = 0; s < 60; ++s)
+        {
+            sphTest::step(*runTime, *walls, fluid);
+        }
+        X[t] = fluid.positions();
+        U[t] = fluid.U();
+        R[t] = fluid.rho();
+        I[t] = fluid.ids();
+    }
+    omp_set_num_threads(nThreads0);
+
+    // Gather loops: identical, not merely close
+    EXPECT_EQ(I[0], I[1]);
+    EXPECT_EQ(max(mag(X[0] - X[1])), 0);
+    EXPECT_EQ(max(mag(U[0] - U[1])), 0);
+    EXPECT_EQ(max(mag(R[0] - R[1])), 0);
+    EXPECT_GT(max(mag(U[0])), 0.01);     // it did move
+#else
+    GTEST_SKIP() << "built without OpenMP";
+#endif
+}
+
+
+TEST(sphCloud, restartContinuesExactly)
+{
+    const label nSteps = 80;
+
+    // A: one run of nSteps, writing at nSteps/2 as B does
+    vectorField XA, UA;
+    scalarField RA;
+    labelList IA;
+    {
+        const fileName dir(damBreakCase(nSteps/2, "startTime"));
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        autoPtr<wallList> walls(sphTest::makeWalls(*runTime, tankWalls));
+        sphCloud fluid(*runTime, *walls);
+        for (label s = 0; s < nSteps; ++s)
+        {
+            sphTest::step(*runTime, *walls, fluid);
+        }
+        XA = fluid.positions();
+        UA = fluid.U();
+        RA = fluid.rho();
+        IA = fluid.ids();
+    }
+
+    // B: nSteps/2, written; then C: restart from latestTime, nSteps/2 more
+    const fileName dir(damBreakCase(nSteps/2, "latestTime"));
+    {
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        autoPtr<wallList> walls(sphTest::makeWalls(*runTime, tankWalls));
+        sphCloud fluid(*runTime, *walls);
+        for (label s = 0; s < nSteps/2; ++s)
+        {
+            sphTest::step(*runTime, *walls, fluid);
+        }
+        ASSERT_TRUE(isFile(dir/runTime->timeName()/"fluid"/"positions"));
+    }
+    {
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        EXPECT_GT(runTime->value(), 0);
+        autoPtr<wallList> walls(sphTest::makeWalls(*runTime, tankWalls));
+        sphCloud fluid(*runTime, *walls);
+        for (label s = 0; s < nSteps/2; ++s)
+        {
+            sphTest::step(*runTime, *walls, fluid);
+        }
+
+        ASSERT_EQ(fluid.size(), XA.size());
+        EXPECT_EQ(fluid.ids(), IA);
+        EXPECT_EQ(max(mag(fluid.positions() - XA)), 0);
+        EXPECT_EQ(max(mag(fluid.U() - UA)), 0);
+        EXPECT_EQ(max(mag(fluid.rho() - RA)), 0);
+        EXPECT_GT(max(mag(UA)), 0.01);
+    }
+}
+
+
+TEST(sphCloud, removesParticlesLeavingTheDomain)
+{
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "domain { min (-1 -1 -0.001); max (1 1 1); }"
+            ),
+            vector(0, 0, -9.81),
+            1e-3
+        )
+    );
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+    const label n0 = fluid.size();
+
+    // No floor: the lowest layer (z = 0.005) falls out within 40 ms
+    for (label s = 0; s < 40; ++s)
+    {
+        sphTest::step(*runTime, *walls, fluid);
+    }
+    EXPECT_GT(fluid.nRemoved(), 0);
+    EXPECT_EQ(fluid.size() + fluid.nRemoved(), n0);
+    EXPECT_GE(min(fluid.positions().component(vector::Z)), -0.001);
+    EXPECT_EQ(fluid.ids().size(), fluid.size());
+}
+
+
+TEST(sphCloud, nonPhysicalDensityStopsWithIdAndTime)
+{
+    const fileName dir(sphTest::makeCase(sphTest::fluidDict()));
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+
+    sphTest::step(*runTime, *walls, fluid);
+    const label victim = 37;
+    const label victimId = fluid.ids()[victim];
+    fluid.rho()[victim] = std::nan("");
+
+    FatalError.throwExceptions();
+    bool caught = false;
+    try
+    {
+        sphTest::step(*runTime, *walls, fluid);
+    }
+    catch (const Foam::error& err)
+    {
+        caught = true;
+        const std::string msg(err.message());
+        EXPECT_NE(msg.find("id " + std::to_string(victimId)),
+            std::string::npos) << msg;
+        EXPECT_NE(msg.find("time 0.0002"), std::string::npos) << msg;
+    }
+    FatalError.dontThrowExceptions();
+    EXPECT_TRUE(caught);
+
+    // The last good state, t = 1e-4, was written
+    EXPECT_TRUE(isFile(dir/"0.0001"/"fluid"/"positions"));
+    EXPECT_TRUE(isFile(dir/"0.0001"/"fluid"/"rho"));
+}
+
+
+TEST(sphCloud, missingEntryNamesFileAndKeyword)
+{
+    std::string d(sphTest::fluidDict());
+    d.replace(d.find("hdx 1.3;"), 8, "");
+    const fileName dir(sphTest::makeCase(d));
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+
+    FatalIOError.throwExceptions();
+    bool caught = false;
+    try
+    {
+        sphCloud fluid(*runTime, *walls);
+    }
+    catch (const Foam::IOerror& err)
+    {
+        caught = true;
+        const std::string msg(err.message());
+        EXPECT_NE(msg.find("hdx"), std::string::npos) << msg;
+        EXPECT_NE(std::string(err.ioFileName()).find("sphProperties"),
+            std::string::npos) << err.ioFileName();
+    }
+    FatalIOError.dontThrowExceptions();
+    EXPECT_TRUE(caught);
+}
+
+
+TEST(sphCloud, timeStepCriteria)
+{
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "timeStep { CFL 0.25; viscous 0.125; force 0.25; }"
+            ),
+            vector(0, 0, -9.81)
+        )
+    );
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+
+    // At rest and unloaded except by gravity: the acoustic CFL, or the
+    // force criterion if the free fall limits more
+    const scalar h = fluid.h();
+    const scalar aMax = max(mag(fluid.dUdt()));
+    const scalar expect =
+        min(0.25*h/fluid.c(), 0.25*std::sqrt(h/aMax));
+    EXPECT_NEAR(fluid.maxDeltaT(), expect, 1e-12*expect);
+}
+
+
+// ************************************************************************* //

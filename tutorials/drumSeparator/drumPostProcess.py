@@ -1,0 +1,310 @@
+#!/usr/bin/env python3
+# -----------------------------------------------------------------------------
+#   dempsphFoam: drumSeparator tutorial
+#
+#   drumPostProcess.py: results of the drum separator from the logs of the
+#   particleMassFlow function object (postProcessing/massFlow/<t>/*.dat).
+#
+#     drumPostProcess.py [case]
+#         plots of one case in <case>/plots/: massInDrum.png (mass fed and
+#         in the drum against time, as the paper's figure for BS),
+#         massFlowRates.png (removal rates per zone and species); prints the
+#         final balance and the PET purity in the SRZ.
+#
+#     drumPostProcess.py -study <dir> [-paper file.csv]
+#         for the cases <dir>/<label> (BS, S1 ... S9): <dir>/purity.csv
+#         (label, purity_percent, the masses it comes from, paper's purity),
+#         one plot of removal rates per parameter family (walls, omega,
+#         lifters, solid feed, water feed) and a purity bar chart beside
+#         the paper's values, in <dir>/plots/.
+#
+#   Needs numpy; matplotlib for the plots (skipped without it).
+# -----------------------------------------------------------------------------
+
+import csv
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+
+LOGNAME = "massFlow"
+
+FAMILIES = [
+    ("walls", "Separating walls", ["BS", "S1"]),
+    ("omega", "Rotational velocity", ["BS", "S2", "S3"]),
+    ("lifters", "Number of lifters", ["BS", "S4", "S5"]),
+    ("solidFeed", "Solid feed rate", ["BS", "S6", "S7"]),
+    ("waterFeed", "Water feed rate", ["BS", "S8", "S9"]),
+]
+
+
+# -- Reading ------------------------------------------------------------------
+
+def readDat(fileName):
+    """Column names and rows of one .dat file of a function object."""
+    names = None
+    rows = []
+    with open(fileName) as f:
+        for line in f:
+            if line.startswith("#"):
+                parts = [p.strip() for p in line[1:].split("\t")]
+                if parts and parts[0] == "Time":
+                    names = parts
+                continue
+            if not line.strip():
+                continue
+            rows.append([float(v) for v in line.split()])
+    if names is None:
+        raise RuntimeError("%s: no '# Time' header" % fileName)
+    return names, rows
+
+
+def load(caseDir, which=LOGNAME, fo="massFlow"):
+    """One table of a case, the logs of restarts joined in time order
+    (rows of an earlier log at or after the start of a later one are
+    dropped, as the later run has recomputed them)."""
+    dirs = glob.glob(os.path.join(caseDir, "postProcessing", fo, "*"))
+    logs = []
+    for d in dirs:
+        try:
+            t0 = float(os.path.basename(d))
+        except ValueError:
+            continue
+        # writeFile appends _<time> when a log of that name exists
+        for f in sorted(glob.glob(os.path.join(d, which + "*.dat"))):
+            logs.append((t0, f))
+    if not logs:
+        raise RuntimeError("no %s logs in %s/postProcessing/%s"
+                           % (which, caseDir, fo))
+    logs.sort()
+    names = None
+    table = []
+    for t0, f in logs:
+        n, rows = readDat(f)
+        if names is None:
+            names = n
+        elif n != names:
+            raise RuntimeError("%s: columns differ from the first log" % f)
+        if rows:
+            tFirst = rows[0][0]
+            table = [r for r in table if r[0] < tFirst - 1e-12]
+        table += rows
+    data = np.array(table, dtype=float) if table else \
+        np.zeros((0, len(names)))
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+def col(d, name, default=None):
+    if name in d:
+        return d[name]
+    if default is not None:
+        return np.full_like(d["Time"], default)
+    raise KeyError(name)
+
+
+def summary(caseDir):
+    """Final masses (g) and purity of a case."""
+    d = load(caseDir)
+    if len(d["Time"]) == 0:
+        raise RuntimeError("%s: empty log" % caseDir)
+    last = {k: v[-1] for k, v in d.items()}
+    s = {"time": last["Time"]}
+    for sp in ("PET", "PP", "water"):
+        for what in ("initial", "fed", "inDrum", "SRZ", "FRZ", "outOfDomain",
+                     "domain"):
+            key = sp + "_" + what
+            if key in last:
+                s[key] = last[key]
+    mPet = last.get("PET_SRZ", float("nan"))
+    mPp = last.get("PP_SRZ", float("nan"))
+    s["purity_percent"] = 100*mPet/(mPet + mPp) if mPet + mPp > 0 \
+        else float("nan")
+    return s
+
+
+# -- Plots ----------------------------------------------------------------------
+
+def pyplot():
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        return plt
+    except ImportError:
+        print("drumPostProcess: matplotlib not found, no plots")
+        return None
+
+
+def plotCase(caseDir, label=None):
+    plt = pyplot()
+    d = load(caseDir)
+    label = label or os.path.basename(os.path.abspath(caseDir))
+    if plt is None or len(d["Time"]) == 0:
+        return
+    out = os.path.join(caseDir, "plots")
+    os.makedirs(out, exist_ok=True)
+    t = d["Time"]
+
+    # Mass fed and in the drum (paper: "mass of the generated particles and
+    # the mass of the particles inside of the drum")
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for sp, c in (("PET", "tab:red"), ("PP", "tab:blue")):
+        if sp + "_fed" in d:
+            a.plot(t, d[sp + "_fed"], c=c, ls="--", label=sp + " fed")
+            a.plot(t, d[sp + "_inDrum"], c=c, label=sp + " in drum")
+    a.set_xlabel("t (s)")
+    a.set_ylabel("mass (g)")
+    a.set_title("%s: grains fed and in the drum" % label)
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    if "water_inDrum" in d:
+        b.plot(t, d["water_inDrum"]/1000, c="tab:cyan", label="in drum")
+        b.plot(t, (d["water_initial"] + d["water_fed"])/1000, c="k", ls="--",
+               label="prefill + fed")
+        for z, ls in (("SRZ", ":"), ("FRZ", "-.")):
+            if "water_" + z in d:
+                b.plot(t, d["water_" + z]/1000, c="tab:cyan", ls=ls,
+                       label="removed " + z)
+        b.set_xlabel("t (s)")
+        b.set_ylabel("mass (kg)")
+        b.set_title("%s: water" % label)
+        b.legend(fontsize=8)
+        b.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "massInDrum.png"), dpi=110)
+    plt.close(fig)
+
+    # Removal rates (paper: "mass flow rate of the separated particles")
+    fig, a = plt.subplots(figsize=(6.5, 4.2))
+    for sp, c in (("PET", "tab:red"), ("PP", "tab:blue")):
+        for z, ls in (("SRZ", "-"), ("FRZ", "--")):
+            key = "%s_%s_rate" % (sp, z)
+            if key in d:
+                a.plot(t, d[key], c=c, ls=ls, label="%s %s" % (z, sp))
+    a.set_xlabel("t (s)")
+    a.set_ylabel("mass flow rate (g/s)")
+    a.set_title("%s: removal rates" % label)
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "massFlowRates.png"), dpi=110)
+    plt.close(fig)
+    print("drumPostProcess: plots in %s" % out)
+
+
+def readPaper(fileName):
+    paper = {}
+    if fileName and os.path.isfile(fileName):
+        with open(fileName) as f:
+            for row in csv.reader(l for l in f if not l.startswith("#")):
+                if row and row[0] != "label":
+                    paper[row[0]] = float(row[1])
+    return paper
+
+
+def study(studyDir, paperFile):
+    paper = readPaper(paperFile)
+    labels = sorted(
+        (os.path.basename(d) for d in glob.glob(os.path.join(studyDir, "*"))
+         if os.path.isdir(os.path.join(d, "system"))),
+        key=lambda s: (s != "BS", len(s), s))
+    results = {}
+    for lab in labels:
+        try:
+            results[lab] = summary(os.path.join(studyDir, lab))
+        except (RuntimeError, OSError) as e:
+            print("drumPostProcess: %s: %s" % (lab, e))
+
+    keys = ["PET_SRZ", "PP_SRZ", "PET_FRZ", "PP_FRZ", "PET_fed", "PP_fed",
+            "PET_inDrum", "PP_inDrum", "water_initial", "water_fed",
+            "water_inDrum", "water_SRZ", "water_FRZ"]
+    out = os.path.join(studyDir, "purity.csv")
+    with open(out, "w") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["label", "purity_percent", "time_s"]
+                   + [k + "_g" for k in keys] + ["paper_purity_percent"])
+        for lab in labels:
+            if lab not in results:
+                continue
+            r = results[lab]
+            pur = r["purity_percent"]
+            w.writerow([lab, "nan" if math.isnan(pur) else "%.2f" % pur,
+                        "%g" % r["time"]]
+                       + ["%.6g" % r.get(k, float("nan")) for k in keys]
+                       + ["%g" % paper[lab] if lab in paper else ""])
+    print("drumPostProcess: %s" % out)
+    with open(out) as f:
+        for line in f:
+            print("    " + ",".join(line.strip().split(",")[:2]))
+
+    plt = pyplot()
+    if plt is None:
+        return
+    pdir = os.path.join(studyDir, "plots")
+    os.makedirs(pdir, exist_ok=True)
+    styles = ["-", "--", ":"]
+    for key, title, members in FAMILIES:
+        present = [m for m in members if m in results]
+        if not present:
+            continue
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=False)
+        for i, lab in enumerate(present):
+            d = load(os.path.join(studyDir, lab))
+            for ax, z in zip(axes, ("SRZ", "FRZ")):
+                for sp, c in (("PET", "tab:red"), ("PP", "tab:blue")):
+                    k = "%s_%s_rate" % (sp, z)
+                    if k in d:
+                        ax.plot(d["Time"], d[k], c=c, ls=styles[i % 3],
+                                label="%s %s %s" % (lab, z, sp))
+        for ax, z in zip(axes, ("SRZ", "FRZ")):
+            ax.set_xlabel("t (s)")
+            ax.set_ylabel("mass flow rate (g/s)")
+            ax.set_title("%s: removal in the %s" % (title, z))
+            ax.legend(fontsize=7)
+            ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(pdir, "family_%s.png" % key), dpi=110)
+        plt.close(fig)
+
+    fig, a = plt.subplots(figsize=(8, 4.2))
+    x = np.arange(len(labels))
+    ours = [results[l]["purity_percent"] if l in results else np.nan
+            for l in labels]
+    theirs = [paper.get(l, np.nan) for l in labels]
+    a.bar(x - 0.2, ours, 0.4, label="dempsphFoam", color="tab:green")
+    a.bar(x + 0.2, theirs, 0.4, label="paper", color="0.6")
+    a.set_xticks(x)
+    a.set_xticklabels(labels)
+    a.set_ylabel("PET purity in the SRZ (%)")
+    a.set_ylim(0, 105)
+    a.legend(fontsize=8)
+    a.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(pdir, "purity.png"), dpi=110)
+    plt.close(fig)
+    print("drumPostProcess: plots in %s" % pdir)
+
+
+def main(argv):
+    if argv and argv[0] == "-study":
+        studyDir = argv[1] if len(argv) > 1 else "study"
+        paperFile = None
+        if "-paper" in argv:
+            paperFile = argv[argv.index("-paper") + 1]
+        study(studyDir, paperFile)
+        return
+    caseDir = argv[0] if argv else "."
+    s = summary(caseDir)
+    print("drumPostProcess: %s at t = %g s" % (caseDir, s["time"]))
+    for sp in ("PET", "PP", "water"):
+        keys = [k for k in s if k.startswith(sp + "_")]
+        if keys:
+            print("    " + ", ".join("%s %.6g g" % (k, s[k]) for k in keys))
+    print("    PET purity in the SRZ: %.2f %%" % s["purity_percent"])
+    plotCase(caseDir)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
