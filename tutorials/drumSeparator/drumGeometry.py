@@ -316,7 +316,7 @@ def writeStl(fileName, solids):
                 f.write("  facet normal %.9g %.9g %.9g\n" % tuple(nn))
                 f.write("    outer loop\n")
                 for v in t:
-                    f.write("      vertex %.9g %.9g %.9g\n" % tuple(v))
+                    f.write("      vertex %.12g %.12g %.12g\n" % tuple(v))
                 f.write("    endloop\n  endfacet\n")
             f.write("endsolid %s\n" % name)
 
@@ -413,14 +413,21 @@ def build(p):
     # of the lifter tips (so no particle starts in a lifter), below the
     # level that gives prefillVolume, cut around the separating walls
     clear = max(0.5*dx, 0.003)
+    # OpenFOAM reads STL points in single precision: every span of the
+    # prefill's box is kept half a cell away from a whole number of
+    # lattice cells, so that the lattice cannot lose or gain a row
     Ri = rTip - clear
+    Ri = 0.5*dx*(np.floor(2*Ri/dx - 0.5) + 0.5)
     xp0, xp1 = 0.5*dx, L - 0.5*dx
     walls = p["separatingWalls"]
 
     def prefillPolygon(level):
         require(-Ri < level < Ri, "prefill level outside the drum")
-        arc = np.linspace(np.pi - np.arcsin(level/Ri),
-                          2*np.pi + np.arcsin(level/Ri), 97)
+        a0, a1 = np.pi - np.arcsin(level/Ri), 2*np.pi + np.arcsin(level/Ri)
+        # with the extremes of the circle that lie on the arc
+        arc = np.linspace(a0, a1, 97)
+        arc = np.unique(np.concatenate(
+            [arc, [a for a in (np.pi, 1.5*np.pi, 2*np.pi) if a0 < a < a1]]))
         pts = [(Ri*np.sin(a), Ri*np.cos(a)) for a in arc]
         zEdge = np.sqrt(Ri**2 - level**2)
         # top line from right to left, notched round the walls
@@ -432,7 +439,7 @@ def build(p):
                     zc - np.sign(zc)*(t/2 + clear)
                 zA, zB = max(zo, zi), min(zo, zi)
                 yb = yWallBottom - clear
-                require(yb > -np.sqrt(max(Ri**2 - zA**2, 0)) + 0.5*clear,
+                require(yb > -np.sqrt(max(Ri**2 - zA**2, 0)) + 1e-4,
                         "prefill cannot pass under the separating walls at"
                         " dx = %.4g m: use a smaller h" % dx)
                 pts += [(level, zA), (yb, zA), (yb, zB), (level, zB)]
@@ -442,19 +449,33 @@ def build(p):
         return abs(signedArea(prefillPolygon(level)))
 
     # Lattice of particleRegion::lattice: cells from the lower corner of
-    # the bounding box, which is (xp0, -Ri, -Ri) whatever the level
-    nx = int(np.floor((xp1 - xp0)/dx + 1e-9))
-    ny = int(np.floor(2*Ri/dx + 1e-9))
-    cy = -Ri + dx*(np.arange(ny) + 0.5)
-    Y, Z = np.meshgrid(cy, cy, indexing="ij")
-    cells = np.column_stack([Y.ravel(), Z.ravel()])
+    # the bounding box of the surface as written, n = floor(span/dx + 1e-9)
+    # per direction, centres tested for inside
+    def rounded(v):
+        return np.array([float("%.12g" % x) for x in np.ravel(v)]).reshape(
+            np.shape(v))
 
-    def latticeCount(level):
-        poly = prefillPolygon(level)
-        top = poly[:, 0].max()
-        nyl = int(np.floor((top + Ri)/dx + 1e-9))
-        sel = cells[:, 0] < -Ri + nyl*dx
-        return nx*int(pointInPolygon(cells[sel], poly).sum())
+    def latticeCells(x0, x1, poly):
+        poly = rounded(poly)
+        lo, hi = poly.min(axis=0), poly.max(axis=0)
+        x0, x1 = rounded([x0, x1])
+        nxl = int(np.floor((x1 - x0)/dx + 1e-9))
+        ny = int(np.floor((hi[0] - lo[0])/dx + 1e-9))
+        nz = int(np.floor((hi[1] - lo[1])/dx + 1e-9))
+        cy = lo[0] + dx*(np.arange(ny) + 0.5)
+        cz = lo[1] + dx*(np.arange(nz) + 0.5)
+        Y, Z = np.meshgrid(cy, cz, indexing="ij")
+        cells = np.column_stack([Y.ravel(), Z.ravel()])
+        return nxl, int(pointInPolygon(cells, poly).sum())
+
+    nx = int(np.floor((xp1 - xp0)/dx + 1e-9))
+
+    def latticeCount(level, nxk=None):
+        nxk = nx if nxk is None else nxk
+        # the x extent holds nxk cells with a margin against round-off
+        _, nyz = latticeCells(xp0, xp0 + (nxk + 0.5)*dx,
+                              prefillPolygon(level))
+        return nxk*nyz
 
     # Level whose lattice holds prefillVolume: bisection on the count,
     # then the closest of the two levels bracketing the target and of a
@@ -462,9 +483,6 @@ def build(p):
     lo, hi = -Ri + 1e-6, min(Ri - 1e-6, yFloor - t - clear)
     nTarget = p["prefillVolume"]/dx**3
     if latticeCount(hi) < nTarget:
-        print("drumGeometry: warning: only %.4g m3 of prefill fit inside"
-              " the lifter tips at dx = %.4g m (asked %.4g m3)"
-              % (latticeCount(hi)*dx**3, dx, p["prefillVolume"]))
         lo = hi
     for _ in range(60):
         mid = 0.5*(lo + hi)
@@ -474,15 +492,30 @@ def build(p):
             hi = mid
     best = None
     for lev in (lo, hi):
-        nyz = latticeCount(lev)//nx
+        nyz = latticeCount(lev, 1)
         for nxk in range(max(1, nx - 4), nx + 1):
             err = abs(nxk*nyz - nTarget)
             if best is None or err < best[0]:
                 best = (err, lev, nxk)
     _, level, nx = best
-    xp1 = xp0 + nx*dx
+    # The top face between two rows of the lattice (0.75 dx above the
+    # top row), so that no centre lies on it and the span is no whole
+    # number of cells
+    yLo = prefillPolygon(level)[:, 0].min()
+    k = int(np.floor((level - yLo)/dx - 0.5))
+    if yLo + (k + 0.5)*dx > level:
+        k -= 1
+    level = yLo + (k + 1.25)*dx
+    while level > yFloor - t - 0.002 and k > 0:
+        k -= 1
+        level = yLo + (k + 1.25)*dx
+    xp1 = xp0 + (nx + 0.5)*dx
     prefillPoly = prefillPolygon(level)
     nLattice = latticeCount(level)
+    if abs(nLattice - nTarget) > 0.03*nTarget:
+        print("drumGeometry: warning: the prefill holds %.4g m3 at"
+              " dx = %.4g m inside the lifter tips (asked %.4g m3)"
+              % (nLattice*dx**3, dx, p["prefillVolume"]))
 
     # Water volume below the weir rim (what stays after settling, without
     # feed); the circle segment of the shell

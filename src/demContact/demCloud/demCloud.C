@@ -40,6 +40,8 @@ namespace Foam
 
 const Foam::label Foam::demCloud::nWallSlots;
 
+Foam::label Foam::demCloud::minParallelSize(1000);
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -322,7 +324,7 @@ bool Foam::demCloud::needRebuild() const
     const scalar limitSqr = sqr(0.5*skinFactor_*(cutoff_/(1 + skinFactor_)));
     bool moved = false;
 
-    #pragma omp parallel for reduction(||:moved)
+    #pragma omp parallel for reduction(||:moved) if(n >= minParallelSize)
     for (label i = 0; i < n; ++i)
     {
         if (magSqr(x_[i] - x0_[i]) > limitSqr)
@@ -389,7 +391,7 @@ void Foam::demCloud::rebuildNeighbours()
     nbrPartnerId_.setSize(nbr_.size());
     pairXi_.setSize(nbr_.size());
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= minParallelSize)
     for (label i = 0; i < n; ++i)
     {
         // Sum order of the contacts: by partner id
@@ -461,8 +463,8 @@ Foam::scalar Foam::demCloud::stableDeltaT() const
     {
         if (w.moving() && w.active())
         {
-            const boundBox& bb = w.bounds();
-            for (const point& p : bb.points()())
+            const pointField corners(w.bounds().points());
+            for (const point& p : corners)
             {
                 vWall = max(vWall, mag(w.velocity(p)));
             }
@@ -518,7 +520,7 @@ void Foam::demCloud::step(const scalar dt, const scalar fraction)
     const label n = size();
 
     // First half kick and drift; predicted end-of-step velocities
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= minParallelSize)
     for (label i = 0; i < n; ++i)
     {
         const scalar invM = 1/mass_[i];
@@ -542,7 +544,7 @@ void Foam::demCloud::step(const scalar dt, const scalar fraction)
     calcForces(dt, fraction);
 
     // Second half kick
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= minParallelSize)
     for (label i = 0; i < n; ++i)
     {
         const scalar invM = 1/mass_[i];

@@ -134,6 +134,10 @@ public:
     //- Wall-contact history slots per grain
     static const label nWallSlots = 6;
 
+    //- Fewer grains than this run the loops on one thread (the OpenMP
+    //  start-up costs more than it saves)
+    static label minParallelSize;
+
 
 private:
 

@@ -49,7 +49,8 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
     label nPair = 0;
     label nWall = 0;
 
-    #pragma omp parallel for schedule(dynamic, 256) reduction(+:nPair, nWall)
+    #pragma omp parallel for schedule(dynamic, 256) \
+        reduction(+:nPair, nWall) if(n >= minParallelSize)
     for (label i = 0; i < n; ++i)
     {
         const point& xi = x_[i];

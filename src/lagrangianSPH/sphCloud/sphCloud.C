@@ -706,6 +706,52 @@ Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
 }
 
 
+void Foam::sphCloud::checkStart() const
+{
+    // The state handed to evolve(): the coupling's eps and fInt included
+    const label n = size();
+    const scalar rho0 = eos_.rho0();
+    label bad = labelMax;
+
+    #pragma omp parallel for schedule(static) reduction(min:bad)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar ratio = rho_[i]/(eps_[i]*rho0);
+        if
+        (
+            !std::isfinite
+            (
+                ratio + magSqr(U_[i]) + magSqr(positions_[i])
+              + magSqr(fInt_[i])
+            )
+         || !(eps_[i] > 0 && eps_[i] <= 1)
+         || ratio < rhoRatioMin_
+         || ratio > rhoRatioMax_
+        )
+        {
+            bad = min(bad, i);
+        }
+    }
+
+    if (bad != labelMax)
+    {
+        const word lastGood(time_.timeName(time_.value() - time_.deltaTValue()));
+        writeFields(lastGood);
+
+        FatalErrorInFunction
+            << "fluid particle id " << ids_[bad] << " has a non-physical"
+            << " state at the start of the step to time " << time_.timeName()
+            << ": position " << positions_[bad] << ", U " << U_[bad]
+            << ", rho/(eps rho0) " << rho_[bad]/(eps_[bad]*rho0) << ", eps "
+            << eps_[bad] << ", fInt " << fInt_[bad] << nl
+            << "    (allowed densityRange " << rhoRatioMin_ << ' '
+            << rhoRatioMax_ << "); that state, time " << lastGood
+            << ", is written to " << time_.path()/lastGood/name()
+            << exit(FatalError);
+    }
+}
+
+
 void Foam::sphCloud::failStep(const label bad, const scalar dt)
 {
     const scalar dtHalf = 0.5*dt;
@@ -964,6 +1010,7 @@ void Foam::sphCloud::evolve()
 
     // Half kick and half drift
     const double t0 = now();
+    checkStart();
     const scalar wallDisp = wallDisplacement();
     scalar maxStep = 0;
     label nOutside = 0;

@@ -411,6 +411,10 @@ private:
         //- Index of the first particle with a bad state, -1 if none
         label findBadParticle(const scalar dtHalf) const;
 
+        //- Check the state at the start of a step (as the coupling left
+        //  it); write it and stop naming the first bad particle
+        void checkStart() const;
+
         //- Undo this step (kick, drifts, density), write the state and
         //  stop
         void failStep(const label bad, const scalar dt);

@@ -43,10 +43,12 @@ inline void Foam::sphCloud::forAllRanges
     const scalar R2 = R*R;
 
     // Cell of a coordinate relative to the origin, clamped to the grid
+    // (a NaN, from a particle gone bad, maps to cell 0: the sweep stays
+    // in bounds and the state check names the particle)
     auto cellOf = [invGs](const scalar v, const label nMax)
     {
         const scalar c = std::floor(v*invGs);
-        return c < 0 ? label(0) : (c >= nMax ? nMax - 1 : label(c));
+        return c >= 0 ? (c < nMax ? label(c) : nMax - 1) : label(0);
     };
 
     const vector rel(p - gridOrigin_);

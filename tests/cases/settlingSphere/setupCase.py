@@ -85,7 +85,8 @@ walls
 }
 """)
 
-    # Water up to z = L[2] (the lattice fills the tank's cross-section)
+    # Water up to z = L[2]: the lattice fills the tank's cross-section
+    # (region a quarter spacing larger, against round-off in the count)
     write_dict(c("constant", "sphProperties"), """\
 kernel          cubicSpline;
 dx              %.10g;       // h/1.3
@@ -103,11 +104,11 @@ initialFluid
     {
         type        box;
         min         (0 0 0);
-        max         (%g %g %g);
+        max         (%.10g %.10g %.10g);
         hydrostatic true;
     }
 }
-""" % (DX, T_RELEASE - 0.01, L[0], L[1], L[2]))
+""" % (DX, T_RELEASE - 0.01, *[(n + 0.25)*DX for n in N]))
 
     inj = []
     for k, (name, sp, d, z) in enumerate(SPHERES):

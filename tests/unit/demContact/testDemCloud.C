@@ -69,6 +69,14 @@ std::string twoSpecies(const std::string& injection)
       + "injection { " + injection + " }\n";
 }
 
+//- Pouring just above the floor: contacts early
+const std::string pourLow
+(
+    "pour { region { type box; min (0.002 0.002 0.001); max (0.018 0.018 0.012); }"
+    " composition { PET 0.25; PP 0.75; } dMin 1.5e-3; dMax 2.5e-3;"
+    " massRate 0.05; start 0; end 0.02; seed 5; }"
+);
+
 const std::string pour
 (
     "pour { region { type box; min (0.002 0.002 0.01); max (0.018 0.018 0.03); }"
@@ -174,7 +182,7 @@ TEST(injection, chunksAtGivenTimes)
     (
         "batch { region { type box; min (0.002 0.002 0.002);"
         " max (0.018 0.018 0.03); } composition { PP 1; }"
-        " dMin 2e-3; dMax 2e-3; chunks ((0 0.002) (0.005 0.001)); }"
+        " dMin 2e-3; dMax 2e-3; chunks ((0 0.001) (0.005 0.0005)); }"
     );
     const fileName dir(boxCase(twoSpecies(chunk)));
     autoPtr<Time> runTime(makeTime(dir));
@@ -184,11 +192,11 @@ TEST(injection, chunksAtGivenTimes)
 
     advance(runTime(), walls, grains, 1);
     const label n1 = grains.size();
-    EXPECT_EQ(n1, label(std::ceil(0.002/m1)));
+    EXPECT_EQ(n1, label(std::ceil(0.001/m1)));
     advance(runTime(), walls, grains, 40);
     EXPECT_EQ(grains.size(), n1);
     advance(runTime(), walls, grains, 10);      // past t = 0.005
-    EXPECT_EQ(grains.size(), label(std::ceil(0.003/m1)));
+    EXPECT_EQ(grains.size(), label(std::ceil(0.0015/m1)));
     EXPECT_GE(minGapRatio(grains), 0.98);       // overlaps only by settling
 }
 
@@ -214,7 +222,7 @@ TEST(removal, countedByZoneAndSpecies)
     ASSERT_EQ(grains.removalZoneNames().size(), 2);
     EXPECT_EQ(grains.removalZoneIndex("sink"), 1);
 
-    advance(runTime(), walls, grains, 1000);    // t = 0.1: all fell
+    advance(runTime(), walls, grains, 1300);    // t = 0.13: all fell
     EXPECT_EQ(grains.size(), 0);
     const scalar mSink =
         grains.removedMass()[1][grains.speciesIndex("PET")]
@@ -228,8 +236,8 @@ TEST(removal, countedByZoneAndSpecies)
 
 TEST(restart, continuesExactlyWithContactHistory)
 {
-    const std::string props(twoSpecies(pour));
-    const label nFirst = 150, nSecond = 60;
+    const std::string props(twoSpecies(pourLow));
+    const label nFirst = 200, nSecond = 60;
 
     // Reference: straight through
     pointField xRef;
@@ -290,7 +298,9 @@ TEST(restart, continuesExactlyWithContactHistory)
 #ifdef _OPENMP
 TEST(threads, resultsIndependentOfThreadCount)
 {
-    const std::string props(twoSpecies(pour));
+    const std::string props(twoSpecies(pourLow));
+    const label savedMin = demCloud::minParallelSize;
+    demCloud::minParallelSize = 0;
     List<pointField> x(2);
     List<labelList> ids(2);
     const int nThreads[2] = {1, 2};
@@ -302,11 +312,13 @@ TEST(threads, resultsIndependentOfThreadCount)
         autoPtr<Time> runTime(makeTime(dir));
         wallList walls(runTime());
         demCloud grains(runTime(), walls);
-        advance(runTime(), walls, grains, 150);
+        advance(runTime(), walls, grains, 200);
+        EXPECT_GT(grains.nPairContacts(), 0);
         x[run] = grains.positions();
         ids[run] = grains.ids();
     }
     omp_set_num_threads(saved);
+    demCloud::minParallelSize = savedMin;
     ASSERT_EQ(x[0].size(), x[1].size());
     for (label i = 0; i < x[0].size(); ++i)
     {

@@ -317,7 +317,9 @@ TEST(normalImpact, restitutionIndependentOfSpeedAndStep)
 TEST(obliqueImpact, grossSlidingMatchesImpulseTheory)
 {
     // Sliding throughout when tan(theta) > 7/2 mu (1 + e)
-    const scalar e = 0.9, mu = 0.2, vn = 1;
+    // (v_n small: rigid-body theory has the torque arm R, the grain has
+    // R - delta)
+    const scalar e = 0.9, mu = 0.2, vn = 0.1;
     for (const scalar tanTheta : {2.0, 3.0, 5.0})
     {
         const scalar vt = tanTheta*vn;
@@ -335,28 +337,21 @@ TEST(obliqueImpact, grossSlidingMatchesImpulseTheory)
 }
 
 
-TEST(obliqueImpact, stickingReversesContactVelocity)
+TEST(obliqueImpact, partialSlipMatchesReferenceAndReverses)
 {
-    // Small incidence: the tangential spring sticks and springs back, the
-    // contact point leaves with reversed tangential velocity (Maw, Barber
-    // and Fawcett 1976; Thornton et al. 2011).  Reference: the same
-    // Hertz/Tsuji/Mindlin model integrated independently with 50x finer
-    // steps (explicit, spring capped at mu Fn).
+    // Below the gross-sliding limit the tangential spring sticks for part
+    // of the contact and springs back.  In the normalised variables of
+    // Maw, Barber and Fawcett (1976) and Thornton et al. (2011),
+    // Psi = kappa v_t,cp/(mu v_n), kappa = 4 G*/E*, the rebound Psi2 is
+    // negative (the contact point leaves backwards) for intermediate
+    // Psi1, and tends to Psi1 for Psi1 -> 0 with this stiffness ratio.
+    // Reference: the same Hertz/Tsuji/Mindlin model integrated
+    // independently (explicit, 100x finer steps, spring capped at mu Fn).
     const scalar e = 0.9, mu = 0.5, vn = 1;
-    const scalar tanTheta = 0.2;
-    const scalar vt = tanTheta*vn;
-
-    scalar tc;
-    const impactResult r =
-        wallImpact(e, mu, vector(vt, 0, -vn), Zero, 200, false, &tc);
-    const scalar vcp = r.U.x() - R*r.omega.y();
-    EXPECT_LT(vcp, 0);
-
-    // Reference
     const scalar E1 = 1e8, n1 = 0.2, E2 = 2e11, n2 = 0.3;
     const scalar Estar = 1/((1 - n1*n1)/E1 + (1 - n2*n2)/E2);
     const scalar Gstar = 1/((2 - n1)*2*(1 + n1)/E1 + (2 - n2)*2*(1 + n2)/E2);
-    const dictionary dummy;
+    const scalar kappa = 4*Gstar/Estar;
     scalar alpha;
     {
         const fileName dir(makeCase(laws(false) + materials(e, mu) + oneStep));
@@ -365,49 +360,61 @@ TEST(obliqueImpact, stickingReversesContactVelocity)
         demCloud grains(runTime(), walls);
         alpha = grains.pairProperties()(0, 0).alpha;
     }
-    const scalar m = mGlass, I = 0.1*m*d*d;
-    const scalar K = 4.0/3.0*Estar*Foam::sqrt(R);
-    const scalar h = tc/20000;
-    scalar z = 0, vz = -vn, vx = vt, w = 0, xi = 0;   // z: centre - R
-    bool started = false;
-    for (label k = 0; k < 2000000; ++k)
+
+    for (const scalar tanTheta : {0.2, 1.7})
     {
-        const scalar delta = -z;
-        if (delta <= 0)
+        const scalar vt = tanTheta*vn;
+        scalar tc;
+        const impactResult r =
+            wallImpact(e, mu, vector(vt, 0, -vn), Zero, 200, false, &tc);
+        const scalar vcp = r.U.x() - R*r.omega.y();
+
+        // Reference
+        const scalar m = mGlass, I = 0.1*m*d*d;
+        const scalar K = 4.0/3.0*Estar*Foam::sqrt(R);
+        const scalar h = tc/20000;
+        scalar z = -1e-15, vz = -vn, vx = vt, w = 0, xi = 0;
+        for (label k = 0; k < 2000000 && z < 0; ++k)
         {
-            if (started)
+            const scalar delta = -z;
+            const scalar Fe = K*Foam::pow(delta, 1.5);
+            const scalar Fn =
+                max(Fe + alpha*Foam::sqrt(m*Fe/delta)*(-vz), scalar(0));
+            const scalar arm = R - delta;
+            xi += h*(vx - arm*w);
+            const scalar kt = 8*Gstar*Foam::sqrt(R*delta);
+            scalar Ft = -kt*xi;
+            if (mag(Ft) > mu*Fn)
             {
-                break;
+                Ft = sign(Ft)*mu*Fn;
+                xi = -Ft/kt;
             }
+            vz += h*Fn/m;
+            vx += h*Ft/m;
+            w += h*(-arm*Ft)/I;
             z += h*vz;
-            continue;
         }
-        started = true;
-        const scalar Fe = K*Foam::pow(delta, 1.5);
-        const scalar Fn =
-            max(Fe + alpha*Foam::sqrt(m*Fe/delta)*(-vz), scalar(0));
-        const scalar arm = R - delta;
-        const scalar v = vx - arm*w;
-        xi += h*v;
-        const scalar kt = 8*Gstar*Foam::sqrt(R*delta);
-        scalar Ft = -kt*xi;
-        if (mag(Ft) > mu*Fn)
+        const scalar vcpRef = vx - R*w;
+
+        // (the spin of a nearly elastic stick is a small residual: compared
+        // as R omega, on the scale of v_t, like v_cp)
+        EXPECT_NEAR(vcp, vcpRef, 0.02*vt) << tanTheta;
+        EXPECT_NEAR(R*r.omega.y(), R*w, 0.02*vt) << tanTheta;
+        const scalar psi1 = kappa*vt/(mu*vn);
+        const scalar psi2 = kappa*vcp/(mu*r.U.z());
+        if (tanTheta > 1)
         {
-            Ft = sign(Ft)*mu*Fn;
-            xi = -Ft/kt;
+            EXPECT_LT(psi2, -0.2*psi1);     // reversed
         }
-        vz += h*Fn/m;
-        vx += h*Ft/m;
-        w += h*(-arm*Ft)/I;
-        z += h*vz;
+        else
+        {
+            EXPECT_GT(psi2, 0.9*psi1);      // nearly elastic stick
+        }
+        std::cout
+            << "    oblique impact tan(theta) " << tanTheta << ": Psi1 "
+            << psi1 << ", Psi2 " << psi2 << ", v_cp'/v_cp " << vcp/vt
+            << " (reference " << vcpRef/vt << ")" << std::endl;
     }
-    const scalar vcpRef = vx - R*w;
-    EXPECT_LT(vcpRef, 0);
-    EXPECT_NEAR(vcp, vcpRef, 0.02*mag(vt));
-    EXPECT_NEAR(r.omega.y(), w, 0.02*mag(w));
-    std::cout
-        << "    sticking impact: v_cp'/v_cp = " << vcp/vt << ", reference "
-        << vcpRef/vt << std::endl;
 }
 
 
@@ -486,7 +493,7 @@ TEST(drum, sphereCarriedUpByFriction)
 
     const scalar tSlip = 2*V/(7*mu*g);
     const scalar T = constant::mathematical::twoPi*Foam::sqrt(7*rho/(5*g));
-    scalar vPeak = 0, tPeak = 0, hMax = 0, tMax = 0;
+    scalar vPeak = 0, tPeak = 0, hMax = 0, tMax = 0, vRoll = -1;
     const scalar y0 = grains.positions()[0].y();
     while (runTime().value() < tSlip + 0.4*T)
     {
@@ -495,6 +502,10 @@ TEST(drum, sphereCarriedUpByFriction)
         grains.evolve();
         const point& x = grains.positions()[0];
         const scalar v = mag(grains.U()[0]);
+        if (vRoll < 0 && runTime().value() >= 2*tSlip)
+        {
+            vRoll = v;
+        }
         if (v > vPeak)
         {
             vPeak = v;
@@ -510,12 +521,17 @@ TEST(drum, sphereCarriedUpByFriction)
     // Carried in the direction of the wall (rotation about +z: +x at the
     // bottom) and up
     EXPECT_GT(grains.positions()[0].x(), 0);
-    EXPECT_NEAR(vPeak, 2*V/7, 0.02*2*V/7);
+    // Rolling from t_slip on: v = 2V/7 cos(omega_p (t - t_slip)), the
+    // pendulum frequency omega_p = 2 pi/T
+    const scalar vTheory =
+        2*V/7*Foam::cos(constant::mathematical::twoPi/T*tSlip);
+    EXPECT_NEAR(vRoll, vTheory, 0.02*vTheory);
     EXPECT_NEAR(tPeak, tSlip, 0.05*tSlip);
     EXPECT_NEAR(hMax, 0.7*sqr(2*V/7)/g, 0.04*0.7*sqr(2*V/7)/g);
     EXPECT_NEAR(tMax, tSlip + 0.25*T, 0.05*(tSlip + 0.25*T));
     std::cout
-        << "    drum: v_roll " << vPeak << " (2V/7 = " << 2*V/7 << ") at "
+        << "    drum: v at 2 t_slip " << vRoll << " (theory " << vTheory
+        << "), peak " << vPeak << " (2V/7 = " << 2*V/7 << ") at "
         << tPeak << " s (" << tSlip << "), rise " << hMax << " m ("
         << 0.7*sqr(2*V/7)/g << ") at " << tMax << " s ("
         << tSlip + 0.25*T << ")" << std::endl;

@@ -226,6 +226,17 @@ TEST(removalZones, noZones)
 
     const particleRemovalZones none;
     EXPECT_EQ(none.outOfDomain(), 0);
+
+    // The alternative spelling
+    const particleRemovalZones alias
+    (
+        dictFrom
+        (
+            "removalZones { sink { type box; min (0 0 0); max (1 1 1); } }"
+        ),
+        runTime()
+    );
+    EXPECT_EQ(alias.slotNames(), wordList({"sink", "outOfDomain"}));
 }
 
 

@@ -32,6 +32,8 @@ License
 
 const Foam::word Foam::particleRemovalZones::dictName("removeZones");
 
+const Foam::word Foam::particleRemovalZones::aliasName("removalZones");
+
 const Foam::word Foam::particleRemovalZones::outOfDomainName("outOfDomain");
 
 
@@ -94,15 +96,22 @@ Foam::particleRemovalZones::particleRemovalZones
 :
     particleRemovalZones()
 {
-    const dictionary* zonesDictPtr = cloudDict.findDict(dictName);
+    // 'removalZones' is accepted for 'removeZones'
+    const word key
+    (
+        !cloudDict.found(dictName) && cloudDict.found(aliasName)
+      ? aliasName
+      : dictName
+    );
+    const dictionary* zonesDictPtr = cloudDict.findDict(key);
     if (zonesDictPtr)
     {
         read(*zonesDictPtr, runTime);
     }
-    else if (cloudDict.found(dictName))
+    else if (cloudDict.found(key))
     {
         FatalIOErrorInFunction(cloudDict)
-            << "entry '" << dictName << "' must be a dictionary of zones"
+            << "entry '" << key << "' must be a dictionary of zones"
             << exit(FatalIOError);
     }
 }

@@ -51,7 +51,7 @@ Description
     }
     \endverbatim
 
-    A point belongs to the first zone (in dictionary order) that holds it.
+    ('removalZones' is accepted as well.)  A point belongs to the first zone (in dictionary order) that holds it.
     Removal slots, as a particleMassLedger books them, are the zones in
     order followed by "outOfDomain" (particles a cloud drops for leaving
     its domain box).
@@ -108,6 +108,9 @@ public:
         //- Name of the sub-dictionary in a cloud's properties
         static const word dictName;
 
+        //- Accepted alternative name of the sub-dictionary
+        static const word aliasName;
+
         //- Name of the removal slot of particles leaving the domain
         static const word outOfDomainName;
 
@@ -117,8 +120,8 @@ public:
         //- No zones
         particleRemovalZones();
 
-        //- Read the optional 'removeZones' sub-dictionary of a cloud's
-        //  properties (absent: no zones)
+        //- Read the optional 'removeZones' (or 'removalZones')
+        //  sub-dictionary of a cloud's properties (absent: no zones)
         particleRemovalZones(const dictionary& cloudDict, const Time& runTime);
 
         //- No copy construct

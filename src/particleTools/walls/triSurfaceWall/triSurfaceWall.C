@@ -139,95 +139,29 @@ void Foam::triSurfaceWall::calcAddressing()
 }
 
 
-void Foam::triSurfaceWall::buildGrid()
+void Foam::triSurfaceWall::buildTree()
 {
-    const pointField& pts = surf_.localPoints();
-    const List<labelledTri>& faces = surf_.localFaces();
+    treeBoundBox bb(surf_.localPoints());
+    length_ = max(bb.mag(), VSMALL);
 
-    const boundBox bb(pts, false);
-    const vector span(bb.span());
-    const scalar L = cmptMax(span);
+    // Slightly inflated so triangles on the bounding planes are inside,
+    // as triSurfaceSearch does
+    bb.inflate(1e-4);
 
-    // About 64 cells over the largest extent: a handful of triangles per
-    // cell for usual STL walls, and a bounded grid size
-    gridSize_ = L/64;
-    const scalar pad = 1e-6*L;
-    gridOrigin_ = bb.min() - vector::uniform(pad);
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        gridN_[d] = label((span[d] + 2*pad)/gridSize_) + 1;
-    }
-
-    const label nCells = gridN_.x()*gridN_.y()*gridN_.z();
-
-    // A triangle is put in every cell whose centre is within the cell's
-    // half diagonal of it: a superset of the cells it crosses
-    const scalar rSqr = 0.75*sqr(gridSize_)*(1 + 1e-9);
-
-    DynamicList<label> pairCell(4*faces.size());
-    DynamicList<label> pairFace(4*faces.size());
-
-    forAll(faces, facei)
-    {
-        const labelledTri& f = faces[facei];
-        const point& a = pts[f[0]];
-        const point& b = pts[f[1]];
-        const point& c = pts[f[2]];
-
-        if (magSqr((b - a) ^ (c - a)) <= sqr(SMALL*L*L))
-        {
-            continue;   // degenerate: no area to touch
-        }
-
-        labelVector lo, hi;
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            const scalar mn = min(a[d], min(b[d], c[d])) - gridOrigin_[d];
-            const scalar mx = max(a[d], max(b[d], c[d])) - gridOrigin_[d];
-            lo[d] = max(label(0), label(mn/gridSize_));
-            hi[d] = min(gridN_[d] - 1, label(mx/gridSize_));
-        }
-
-        for (label k = lo.z(); k <= hi.z(); ++k)
-        {
-            for (label j = lo.y(); j <= hi.y(); ++j)
-            {
-                for (label i = lo.x(); i <= hi.x(); ++i)
-                {
-                    const point cc
-                    (
-                        gridOrigin_
-                      + gridSize_*vector(i + 0.5, j + 0.5, k + 0.5)
-                    );
-                    const triangleHit h = triangleClosestPoint(cc, a, b, c);
-                    if (magSqr(cc - h.position) <= rSqr)
-                    {
-                        pairCell.append(i + gridN_.x()*(j + gridN_.y()*k));
-                        pairFace.append(facei);
-                    }
-                }
-            }
-        }
-    }
-
-    // Counting sort into CSR
-    cellStart_.setSize(nCells + 1);
-    cellStart_ = 0;
-    for (const label celli : pairCell)
-    {
-        ++cellStart_[celli + 1];
-    }
-    for (label celli = 0; celli < nCells; ++celli)
-    {
-        cellStart_[celli + 1] += cellStart_[celli];
-    }
-
-    cellFaces_.setSize(pairCell.size());
-    labelList fill(SubList<label>(cellStart_, nCells));
-    forAll(pairCell, pairi)
-    {
-        cellFaces_[fill[pairCell[pairi]]++] = pairFace[pairi];
-    }
+    tree_.reset
+    (
+        new indexedOctree<treeDataTriSurface>
+        (
+            treeDataTriSurface
+            (
+                true, surf_, indexedOctree<treeDataTriSurface>::perturbTol()
+            ),
+            bb,
+            10,     // maxLevel
+            10,     // leaf size
+            3.0     // duplicity
+        )
+    );
 }
 
 
@@ -383,16 +317,13 @@ Foam::triSurfaceWall::triSurfaceWall
     bounds_(),
     triEdges_(),
     faceNormals_(),
-    gridOrigin_(Zero),
-    gridSize_(1),
-    gridN_(1, 1, 1),
-    cellStart_(),
-    cellFaces_(),
+    tree_(),
+    length_(1),
     series_()
 {
     readSurface(dict);
     calcAddressing();
-    buildGrid();
+    buildTree();
 
     if (dict.found("solidBodyMotionFunction"))
     {
@@ -462,50 +393,17 @@ Foam::label Foam::triSurfaceWall::findContacts
       : p
     );
 
-    // Range of grid cells overlapped by the sphere's box
-    labelVector lo, hi;
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        const scalar mn = (pb[d] - radius - gridOrigin_[d])/gridSize_;
-        const scalar mx = (pb[d] + radius - gridOrigin_[d])/gridSize_;
-        if (mx < 0 || mn >= gridN_[d])
-        {
-            return 0;
-        }
-        lo[d] = max(label(0), label(mn));
-        hi[d] = min(gridN_[d] - 1, label(mx));
-    }
-
-    // Per-thread work space, reused between calls
-    static thread_local DynamicList<label> candidates;
-    static thread_local DynamicList<triSurfaceWallHit> hits;
-    candidates.clear();
-    hits.clear();
-
-    for (label k = lo.z(); k <= hi.z(); ++k)
-    {
-        for (label j = lo.y(); j <= hi.y(); ++j)
-        {
-            for (label i = lo.x(); i <= hi.x(); ++i)
-            {
-                const label celli = i + gridN_.x()*(j + gridN_.y()*k);
-                for (label n = cellStart_[celli]; n < cellStart_[celli+1]; ++n)
-                {
-                    candidates.append(cellFaces_[n]);
-                }
-            }
-        }
-    }
-
+    // Triangles whose bounding boxes meet the sphere, each once
+    const labelList candidates(tree_->findSphere(pb, sqr(radius)));
     if (candidates.empty())
     {
         return 0;
     }
+    const label nCand = candidates.size();
 
-    std::sort(candidates.begin(), candidates.end());
-    const label nCand =
-        label(std::unique(candidates.begin(), candidates.end())
-      - candidates.begin());
+    // Per-thread work space, reused between calls
+    static thread_local DynamicList<triSurfaceWallHit> hits;
+    hits.clear();
 
     // Closest points within the radius
     const pointField& pts = surf_.localPoints();
@@ -547,7 +445,7 @@ Foam::label Foam::triSurfaceWall::findContacts
     // tolerance merges points reached twice.
     const labelListList& edgeFaces = surf_.edgeFaces();
     const labelListList& pointFaces = surf_.pointFaces();
-    const scalar tol = 1e-12*radius*(radius + gridSize_*cmptMax(gridN_));
+    const scalar tol = 1e-12*radius*(radius + length_);
     const label outStart = out.size();
 
     // Squared distance of face facei among the hits (all triangles

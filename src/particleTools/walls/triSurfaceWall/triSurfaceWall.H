@@ -80,6 +80,8 @@ SourceFiles
 #include "solidBodyMotionFunction.H"
 #include "boundBox.H"
 #include "labelVector.H"
+#include "indexedOctree.H"
+#include "treeDataTriSurface.H"
 #include "DynamicList.H"
 #include "FixedList.H"
 #include "foamVtkSeriesWriter.H"
@@ -158,13 +160,14 @@ class triSurfaceWall
             vectorField faceNormals_;
 
 
-        // Body-frame search grid (triangles binned into uniform cells)
+        // Body-frame search
 
-            point gridOrigin_;
-            scalar gridSize_;
-            labelVector gridN_;
-            labelList cellStart_;
-            labelList cellFaces_;
+            //- Octree of the triangles, built once in the body frame (the
+            //  particles are mapped into it, so it is never rebuilt)
+            autoPtr<indexedOctree<treeDataTriSurface>> tree_;
+
+            //- Size of the surface (scales round-off tolerances)
+            scalar length_;
 
 
         //- VTK file series
@@ -179,8 +182,8 @@ class triSurfaceWall
         //- Edge addressing and normals
         void calcAddressing();
 
-        //- Bin the triangles into the search grid
-        void buildGrid();
+        //- Build the octree of the triangles
+        void buildTree();
 
         //- Update active_ from removeAt_
         void updateActive();
