@@ -91,6 +91,17 @@ struct contactPair
     //- Coulomb friction coefficient of the pair
     scalar mu;
 
+    //- Angular velocity of this particle relative to the partner (or
+    //  wall), at the time of the force evaluation
+    vector omegaRel;
+
+    //- Effective moment of inertia, I1 I2/(I1 + I2) (the particle's own
+    //  against a wall)
+    scalar Istar;
+
+    //- Time step
+    scalar deltaT;
+
 
     // Member Functions
 

@@ -108,6 +108,7 @@ void Foam::demCloud::readModels()
     normal_ = normalContactModel::New(dict_);
     damping_ = dampingModel::New(dict_);
     tangential_ = tangentialContactModel::New(dict_);
+    rolling_ = rollingResistanceModel::New(dict_);
     pairs_.reset
     (
         new contactPropertyTable(materials_, dict_, normal_(), damping_())
@@ -672,6 +673,7 @@ Foam::demCloud::demCloud
     normal_(),
     damping_(),
     tangential_(),
+    rolling_(),
     pairs_(),
     wallMaterial_(),
     g_(Zero),

@@ -35,8 +35,8 @@ Description
 
     Physics (constant/demProperties):
       - contact laws: run-time selectable normal (hertz, hooke), damping
-        (tsuji, none) and tangential (mindlin, none) families acting on a
-        contactPair; pair properties from the two materials
+        (tsuji, none), tangential (mindlin, none) and rolling resistance
+        (none, constantTorque) families acting on a contactPair; pair properties from the two materials
         (contactPropertyTable);
       - particle-wall contacts through wallList::findContacts, with the
         wall velocity at the contact point;
@@ -71,6 +71,7 @@ Usage
     dampingModel        tsuji;
     tangentialModel     mindlin;
     mindlinCoeffs       { damping yes; }
+    rollingModel        none;       // optional; constantTorque { mu ..; }
 
     materials
     {
@@ -111,6 +112,7 @@ SourceFiles
 #include "normalContactModel.H"
 #include "dampingModel.H"
 #include "tangentialContactModel.H"
+#include "rollingResistanceModel.H"
 #include "contactPropertyTable.H"
 #include "demInjector.H"
 #include "particleRegion.H"
@@ -160,6 +162,7 @@ private:
             autoPtr<normalContactModel> normal_;
             autoPtr<dampingModel> damping_;
             autoPtr<tangentialContactModel> tangential_;
+            autoPtr<rollingResistanceModel> rolling_;
             autoPtr<contactPropertyTable> pairs_;
 
             //- Material index of each wall
@@ -396,6 +399,7 @@ public:
             inline const normalContactModel& normalModel() const;
             inline const dampingModel& damping() const;
             inline const tangentialContactModel& tangentialModel() const;
+            inline const rollingResistanceModel& rollingModel() const;
 
             //- Material index of each wall
             inline const labelList& wallMaterials() const;

@@ -44,6 +44,8 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
     const normalContactModel& normal = *normal_;
     const dampingModel& damping = *damping_;
     const tangentialContactModel& tangential = *tangential_;
+    const rollingResistanceModel& rolling = *rolling_;
+    const bool hasRolling = rolling.active();
     const bool hasWalls = walls_.size() > 0;
 
     label nPair = 0;
@@ -58,9 +60,12 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
         const scalar mi = mass_[i];
         const label si = species_[i];
 
+        const scalar Ii = 0.1*mi*sqr(d_[i]);
+
         vector Fi(Zero);
         vector Ti(Zero);
         contactPair c;
+        c.deltaT = dt;
 
         // Particle-particle contacts, in the order of the partners' ids
         for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
@@ -111,6 +116,14 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
 
             Fi += Fn*c.normal + Ft;
             Ti -= armI*(c.normal ^ Ft);
+
+            if (hasRolling)
+            {
+                const scalar Ij = 0.1*mass_[j]*sqr(d_[j]);
+                c.omegaRel = omegaPred_[i] - omegaPred_[j];
+                c.Istar = Ii*Ij/(Ii + Ij);
+                Ti += rolling.torque(c, Fn);
+            }
         }
 
         // Particle-wall contacts
@@ -175,6 +188,13 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
 
                 Fi += Fn*c.normal + Ft;
                 Ti += arm ^ Ft;
+
+                if (hasRolling)
+                {
+                    c.omegaRel = omegaPred_[i] - walls_[w.wall].omega();
+                    c.Istar = Ii;
+                    Ti += rolling.torque(c, Fn);
+                }
 
                 if (nNew < nWallSlots)
                 {

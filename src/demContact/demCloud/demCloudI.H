@@ -126,6 +126,12 @@ Foam::demCloud::tangentialModel() const
     return *tangential_;
 }
 
+inline const Foam::rollingResistanceModel&
+Foam::demCloud::rollingModel() const
+{
+    return *rolling_;
+}
+
 inline const Foam::labelList& Foam::demCloud::wallMaterials() const
 {
     return wallMaterial_;

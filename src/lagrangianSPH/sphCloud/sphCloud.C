@@ -593,7 +593,8 @@ Foam::scalar Foam::sphCloud::wallDisplacement() const
         if (w.active() && w.moving())
         {
             const boundBox& bb = w.bounds();
-            for (const point& corner : bb.points()())
+            const pointField corners(bb.points());
+            for (const point& corner : corners)
             {
                 umax = max(umax, mag(w.velocity(corner)));
             }

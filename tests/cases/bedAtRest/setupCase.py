@@ -40,9 +40,10 @@ G = 9.81
 EPS_MIN = 0.3
 T_BED = 0.25            # pouring and settling of the dry bed
 T_WET = 0.2             # coupled run
+T_SETTLE = 0.1          # of which the fluid is damped
 
 
-def common(case, endTime, writeInterval):
+def common(case, endTime, writeInterval, pour):
     c = lambda *p: os.path.join(case, *p)
     write_dict(c("system", "controlDict"), """\
 application     dempsphFoam;
@@ -81,16 +82,7 @@ walls
 }
 """)
     # Glass beads: low restitution so that the poured bed comes to rest
-    write_dict(c("constant", "demProperties"), """\
-normalModel         hertz;
-dampingModel        tsuji;
-tangentialModel     mindlin;
-materials
-{
-    glass { E 1e8; nu 0.2; e 0.3; mu 0.5; rho %g; }
-    wall  { E 1e8; nu 0.3; e 0.3; mu 0.5; rho 7800; }
-}
-domain { min (-0.01 -0.01 -0.01); max (%g %g %g); }
+    injection = """\
 injection
 {
     pour
@@ -102,13 +94,23 @@ injection
         chunks      ((0 %.10g));
     }
 }
-""" % (RHO_P, L + 0.01, L + 0.01, 2*H + 0.01,
-       0.5*D, 0.5*D, 0.5*D, L - 0.5*D, L - 0.5*D, 2*H - 0.5*D, D, D,
-       (N_GRAINS - 0.5)*RHO_P*math.pi/6*D**3))
+""" % (0.5*D, 0.5*D, 0.5*D, L - 0.5*D, L - 0.5*D, 2*H - 0.5*D, D, D,
+       (N_GRAINS - 0.5)*RHO_P*math.pi/6*D**3)
+    write_dict(c("constant", "demProperties"), """\
+normalModel         hertz;
+dampingModel        tsuji;
+tangentialModel     mindlin;
+materials
+{
+    glass { E 1e8; nu 0.2; e 0.3; mu 0.5; rho %g; }
+    wall  { E 1e8; nu 0.3; e 0.3; mu 0.5; rho 7800; }
+}
+domain { min (-0.01 -0.01 -0.01); max (%g %g %g); }
+%s""" % (RHO_P, L + 0.01, L + 0.01, 2*H + 0.01, injection if pour else ""))
 
 
 def bed(case):
-    common(case, T_BED, T_BED)
+    common(case, T_BED, T_BED, True)
 
 
 def W(r, h):
@@ -126,7 +128,7 @@ def fluid(case, bedCase):
     dg = read_field(os.path.join(src, "d"))
     ng = len(dg)
 
-    common(case, T_WET, 0.02)
+    common(case, T_WET, 0.02, False)
     c = lambda *p: os.path.join(case, *p)
 
     # Grains at rest from t = 0 (contact springs restart from zero)
@@ -135,7 +137,7 @@ def fluid(case, bedCase):
     for f in ("positions", "d", "rho", "species", "id"):
         with open(os.path.join(src, f)) as fi, \
                 open(os.path.join(g0, f), "w") as fo:
-            fo.write(fi.read().replace('"%s"' % name, '"0"'))
+            fo.write(fi.read().replace('"%s/' % name, '"0/'))
     vec0 = "%d\n(\n%s)\n" % (ng, "(0 0 0)\n"*ng)
     for f in ("U", "omega"):
         write_dict(os.path.join(g0, f), vec0, cls="vectorField")
@@ -175,7 +177,12 @@ gamma           1;
 c               %g;
 xsph            0.5;
 wallForce       { D %g; }
-""" % (DX, RHO0, C, 5*G*H))
+// The hand-made mixture is an equilibrium of the continuous equations,
+// not of their SPH discretisation (the pressure term has errors where eps
+// changes over a kernel, at the top of the bed and the walls): it relaxes
+// with the fluid damped first, as the paper lets its mixtures settle
+damping         { endTime %g; timeScale 0.01; }
+""" % (DX, RHO0, C, 5*G*H, T_SETTLE))
     write_dict(c("constant", "couplingProperties"), """\
 dragModel       diFelice;
 epsMin          %g;

@@ -4,9 +4,17 @@
 Still water, 37 x 8 x 28 SPH spacings (0.228 x 0.049 x 0.172 m, z up) in an
 open tank, SPH h = 8 mm (the paper's drum resolution), spacing h/1.3; the
 lattice fits the tank exactly (no particle closer to a wall than the
-others).  The fluid settles (damped) until t = 0.05 s; at t = 0.06 s one
-sphere per column is injected, 4.5 cm apart (kernel support radius 1.6 cm:
-they do not see each other), 2.5 cm from the side walls:
+others).  At t = 0.02 s one sphere per column is injected, 4.5 cm apart
+(kernel support radius 1.6 cm: they do not see each other), 2.5 cm from
+the side walls.
+
+Still water: the fluid's velocity relaxation (sphProperties damping,
+timeScale 0.01 s) stays on for the whole run.  Without it the WCSPH water at
+rest of this resolution develops a velocity noise of a few cm/s that grows
+with time (measured: mean |u| 0.9, 1.8, 3.3 cm/s at 0.05, 0.1, 0.15 s with
+no grains), as large as the PP sphere's terminal velocity; the test is of
+the coupling's force balance, so the water is held still.  The reaction on
+the fluid is still applied (and damped).
 
     PET   d = 3 mm, 4 mm    (1350 kg/m3)   sinking from z = 0.14
     glass d = 2.7 mm, 4 mm  (2500 kg/m3)   sinking from z = 0.14
@@ -25,8 +33,8 @@ H = 0.008
 DX = H/1.3
 N = (37, 8, 28)
 L = tuple(n*DX for n in N)
-T_RELEASE = 0.06
-T_END = 0.46
+T_RELEASE = 0.02
+T_END = 0.42
 
 SPHERES = [
     # name, species, d, start height
@@ -94,10 +102,10 @@ hdx             1.3;            // h = 8 mm
 rho0            1000;
 nu              1e-6;
 gamma           1;
-maxVelocity     1.3;            // c = 13 m/s: hydrostatic rho varies ~1 %%
+maxVelocity     1;              // c = 10 m/s: hydrostatic rho varies 1.7 %%
 xsph            0.5;
 wallForce       { D 8.4; }      // 5 g H
-damping         { endTime %g; timeScale 0.02; }     // still water
+damping         { endTime %g; timeScale 0.01; }     // still water
 initialFluid
 {
     water
@@ -108,7 +116,7 @@ initialFluid
         hydrostatic true;
     }
 }
-""" % (DX, T_RELEASE - 0.01, *[(n + 0.25)*DX for n in N]))
+""" % (DX, T_END + 1, *[(n + 0.25)*DX for n in N]))
 
     inj = []
     for k, (name, sp, d, z) in enumerate(SPHERES):

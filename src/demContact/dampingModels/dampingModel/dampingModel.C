@@ -66,6 +66,9 @@ void Foam::dampingModel::unitImpact
     c.Gstar = 0.75;
     c.alpha = alpha;
     c.mu = 0;
+    c.omegaRel = Zero;
+    c.Istar = 0.1;
+    c.deltaT = 0;
 
     // Acceleration of the overlap: delta'' = -max(F_e + F_d, 0)/m*
     auto accel = [&](const scalar delta, const scalar deltaDot)

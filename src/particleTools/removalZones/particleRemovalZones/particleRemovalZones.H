@@ -51,7 +51,9 @@ Description
     }
     \endverbatim
 
-    ('removalZones' is accepted as well.)  A point belongs to the first zone (in dictionary order) that holds it.
+    ('removalZones' is accepted as well.)  A point belongs to the first
+    zone (in dictionary order) that holds it.
+
     Removal slots, as a particleMassLedger books them, are the zones in
     order followed by "outOfDomain" (particles a cloud drops for leaving
     its domain box).

@@ -612,8 +612,15 @@ void Foam::triSurfaceWall::writeVTK()
     writer.write("U", U);
     writer.close();
 
+    // First write of this run: keep the files of an earlier run (restart)
+    // up to the current time
+    const fileName seriesFile(vtkDir/(name_ + ".vtp.series"));
+    if (series_.empty())
+    {
+        series_.load(seriesFile, true, time_.value());
+    }
     series_.append(time_.value(), base + ".vtp");
-    series_.write(vtkDir/(name_ + ".vtp"));
+    series_.write(seriesFile);
 }
 
 

@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::rollingResistanceModels::noRolling
+
+Description
+    No rolling resistance (point contacts):
+    \verbatim
+    rollingModel    none;
+    \endverbatim
+
+SourceFiles
+    noRolling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rollingResistanceModels_noRolling_H
+#define rollingResistanceModels_noRolling_H
+
+#include "rollingResistanceModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace rollingResistanceModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class noRolling Declaration
+\*---------------------------------------------------------------------------*/
+
+class noRolling
+:
+    public rollingResistanceModel
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        //- Construct from the demProperties dictionary
+        explicit noRolling(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~noRolling() = default;
+
+
+    // Member Functions
+
+        virtual bool active() const
+        {
+            return false;
+        }
+
+        virtual vector torque(const contactPair&, const scalar) const
+        {
+            return Zero;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace rollingResistanceModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
