@@ -132,6 +132,8 @@ void Foam::sphCloud::readParameters()
         else if (ddType == "molteniColagrossi")
         {
             deltaSPH_ = ddDict.lookupOrDefault<scalar>("delta", 0.1);
+            ddHydrostatic_ =
+                ddDict.lookupOrDefault<Switch>("hydrostaticCorrection", true);
             if (!(deltaSPH_ > 0))
             {
                 FatalIOErrorInFunction(dict)
@@ -825,6 +827,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     xsphEps_(0),
     eta2_(0),
     deltaSPH_(0),
+    ddHydrostatic_(true),
     g_(Zero),
     kernel_(),
     eos_(dict_),

@@ -96,7 +96,8 @@ Usage
     viscosityDelta  0.1;            // delta/h (optional)
 
     wallForce       { D 19.6; r0 0.01; }  // optional: D u_max^2, r0 dx/2
-    densityDiffusion { type none; }                 // or molteniColagrossi; delta 0.1;
+    densityDiffusion { type none; }  // or molteniColagrossi; delta 0.1;
+                                    // hydrostaticCorrection true;
     timeStep        { CFL 0.2; viscous 0.125; force 0.25; }   // optional
     neighbourSearch { skin 0.2; cellFactor 0.5; }   // optional (skin in h)
     domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
@@ -219,6 +220,11 @@ private:
 
             //- Molteni-Colagrossi coefficient (0 = off)
             scalar deltaSPH_;
+
+            //- Diffuse only the departure from the hydrostatic density
+            //  (Fourtakas et al. 2019): the plain form drives a column at
+            //  rest towards uniform density
+            bool ddHydrostatic_;
 
             //- Gravity
             vector g_;

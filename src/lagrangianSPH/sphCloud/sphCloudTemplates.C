@@ -68,6 +68,16 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar ddCoeff = 2*deltaSPH_*h_*eos_.c();
     const scalar eta2 = eta2_;
 
+    // Hydrostatic density difference rho0 g.r_ab/c^2 (Fourtakas et al.
+    // 2019), taken out of the diffused difference when asked for
+    const vector hydro
+    (
+        ddHydrostatic_ ? eos_.rho0()*g_/sqr(eos_.c()) : vector::zero
+    );
+    const scalar hx = hydro.x();
+    const scalar hy = hydro.y();
+    const scalar hz = hydro.z();
+
     const scalar* __restrict__ x = sx_.cdata();
     const scalar* __restrict__ y = sy_.cdata();
     const scalar* __restrict__ z = sz_.cdata();
@@ -136,9 +146,10 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         {
                             // Molteni-Colagrossi: 2 V_b (rho_a - rho_b)
                             //   (r_ab . grad_a W_ab)/(r_ab^2 + delta^2)
-                            sD[l] +=
-                                (rhoIi - rhoI[j])*mj*invRho[j]
-                               *f*r2/(r2 + eta2);
+                            const scalar dRho =
+                                rhoIi - rhoI[j]
+                              - (hx*dx + hy*dy + hz*dz);
+                            sD[l] += dRho*mj*invRho[j]*f*r2/(r2 + eta2);
                         }
                     }
                 }

@@ -1,14 +1,17 @@
 #!/usr/bin/python3
 """Terminal velocities of the settlingSphere case against the force balance.
 
-For each sphere: the grain's vertical velocity, a least-squares slope of its
-height over the write times of the window in which the model's own equation
-of motion (m dv/dt = (m - rho_f V) g - F_D(v)/eps, still fluid) has reached
-99 % of v_t, and which stays 3 cm clear of the bottom and of the free
-surface; the fluid fraction seen by the grain (mean of <time>/coupling/eps
-over the window); v_t from the force balance at that eps and at eps = 1.
+For each sphere: the grain's vertical velocity v, a least-squares slope of
+its height over the write times of the window in which the model's own
+equation of motion (m dv/dt = (m - rho_f V) g - F_D(v)/eps, still fluid) has
+reached 99 % of v_t, and which stays 3 cm clear of the bottom and of the
+free surface; the slip v - u_f with u_f the fluid velocity interpolated to
+the grain (<time>/coupling/Uf, mean over the window); the fluid fraction
+seen by the grain (mean of <time>/coupling/eps); v_t from the force balance
+at that eps and at eps = 1.
 
-    analyse.py CASE [law]   -> table; exit 0 when every |err| < 5 %
+    analyse.py CASE [law]   -> table; exit 0 when both v and the slip are
+                               within 5 % of v_t(eps) for every sphere
 """
 import math
 import os
@@ -54,12 +57,16 @@ def main(case, law="diFelice"):
         x = read_field(os.path.join(case, n, "grains", "positions"))
         cfile = os.path.join(case, n, "coupling", "eps")
         eps = {}
+        uf = {}
         if os.path.isfile(cfile):
             cid = read_field(os.path.join(case, n, "coupling", "id"))
             ce = read_field(cfile)
+            cu = read_field(os.path.join(case, n, "coupling", "Uf"))
             eps = dict(zip(cid.astype(int), ce))
+            uf = dict(zip(cid.astype(int), cu.reshape(-1, 3)[:, 2]))
         for k, i in enumerate(ids):
-            track.setdefault(i, []).append((t, x[k], eps.get(i, np.nan)))
+            track.setdefault(i, []).append(
+                (t, x[k], eps.get(i, np.nan), uf.get(i, np.nan)))
 
     ztop = sc.L[2]
     ok = True
@@ -75,6 +82,7 @@ def main(case, law="diFelice"):
         t = np.array([r[0] for r in tr])
         z = np.array([r[1][2] for r in tr])
         e = np.array([r[2] for r in tr])
+        u = np.array([r[3] for r in tr])
 
         # Window: the model's approach to v_t, then clear of bottom/surface
         eps_guess = np.nanmean(e) if np.isfinite(e).any() else 1.0
@@ -85,20 +93,22 @@ def main(case, law="diFelice"):
             return 1
         v = np.polyfit(t[sel], z[sel], 1)[0]
         epsW = float(np.nanmean(e[sel]))
+        slip = v - float(np.nanmean(u[sel]))
         vt = -fb.terminal_velocity(d, rho_p, epsW, law)    # along z
         vt1 = -fb.terminal_velocity(d, rho_p, 1.0, law)
         err = (v - vt)/abs(vt)
-        ok = ok and abs(err) < TOL
+        errS = (slip - vt)/abs(vt)
+        ok = ok and abs(err) < TOL and abs(errS) < TOL
         rows.append((name, d*1e3, rho_p, t[sel][0], t[sel][-1], sel.sum(),
-                     epsW, v, vt, vt1, 100*err))
+                     epsW, v, slip, vt, vt1, 100*err, 100*errS))
 
-    print("%-8s %5s %6s %11s %3s %7s %9s %9s %9s %7s" % (
-        "sphere", "d/mm", "rho", "window/s", "n", "eps", "v/(m/s)",
-        "v_t(eps)", "v_t(1)", "err/%"))
+    print("%-8s %5s %6s %11s %3s %7s %9s %9s %9s %9s %7s %7s" % (
+        "sphere", "d/mm", "rho", "window/s", "n", "eps", "v/(m/s)", "slip",
+        "v_t(eps)", "v_t(1)", "err/%", "slip/%"))
     for r in rows:
-        print("%-8s %5.2f %6.0f %5.2f-%5.2f %3d %7.4f %9.5f %9.5f %9.5f %+7.2f"
-              % r)
-    worst = max(abs(r[-1]) for r in rows)
+        print("%-8s %5.2f %6.0f %5.2f-%5.2f %3d %7.4f %9.5f %9.5f %9.5f %9.5f"
+              " %+7.2f %+7.2f" % r)
+    worst = max(max(abs(r[-1]), abs(r[-2])) for r in rows)
     if ok:
         print("PASS terminal velocities within %.1f %% of the %s force balance"
               " (%d spheres, worst %.2f %%)" % (100*TOL, law, len(rows), worst))

@@ -9,7 +9,7 @@ others).  At t = 0.02 s one sphere per column is injected, 4.5 cm apart
 the side walls.
 
 Still water: the fluid's velocity relaxation (sphProperties damping,
-timeScale 0.01 s) stays on for the whole run.  Without it the WCSPH water at
+timeScale 0.002 s) stays on for the whole run.  Without it the WCSPH water at
 rest of this resolution develops a velocity noise of a few cm/s that grows
 with time (measured: mean |u| 0.9, 1.8, 3.3 cm/s at 0.05, 0.1, 0.15 s with
 no grains), as large as the PP sphere's terminal velocity; the test is of
@@ -105,7 +105,7 @@ gamma           1;
 maxVelocity     1;              // c = 10 m/s: hydrostatic rho varies 1.7 %%
 xsph            0.5;
 wallForce       { D 8.4; }      // 5 g H
-damping         { endTime %g; timeScale 0.01; }     // still water
+damping         { endTime %g; timeScale 0.002; }    // still water
 initialFluid
 {
     water
