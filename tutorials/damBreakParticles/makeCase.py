@@ -20,11 +20,69 @@ Two cases are written:
 """
 import math
 import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "..", "..", "tests", "cases", "couplingTools"))
-from caseTools import write_dict, write_stl, box_stl, plate_x_stl  # noqa
+HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
+| =========                 |                                                 |
+| \\\\      /  F ield         | dempsphFoam: DEM-SPH particle solver            |
+|  \\\\    /   O peration     | built on OpenFOAM v1912                         |
+|   \\\\  /    A nd           |                                                 |
+|    \\\\/     M anipulation  |                                                 |
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       %s;
+    location    "%s";
+    object      %s;
+}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+"""
+
+
+def write_dict(path, body, cls="dictionary"):
+    """An OpenFOAM dictionary file with the usual header"""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(HEADER % (cls, os.path.basename(os.path.dirname(path)),
+                          os.path.basename(path)))
+        f.write(body)
+        f.write("\n// ****************************************************"
+                "********************* //\n")
+
+
+def write_stl(path, name, quads):
+    """ASCII STL of quadrilaterals (two triangles each)"""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("solid %s\n" % name)
+        for a, b, c, d in quads:
+            for tri in ((a, b, c), (a, c, d)):
+                f.write("  facet normal 0 0 0\n    outer loop\n")
+                for v in tri:
+                    f.write("      vertex %.9g %.9g %.9g\n" % tuple(v))
+                f.write("    endloop\n  endfacet\n")
+        f.write("endsolid %s\n" % name)
+
+
+def open_box_stl(path, name, hi):
+    """Box [0, hi] without its top face (z up)"""
+    x1, y1, z1 = hi
+    write_stl(path, name, [
+        ((0, 0, 0), (0, y1, 0), (x1, y1, 0), (x1, 0, 0)),      # bottom
+        ((0, 0, 0), (x1, 0, 0), (x1, 0, z1), (0, 0, z1)),      # y = 0
+        ((0, y1, 0), (0, y1, z1), (x1, y1, z1), (x1, y1, 0)),  # y = y1
+        ((0, 0, 0), (0, 0, z1), (0, y1, z1), (0, y1, 0)),      # x = 0
+        ((x1, 0, 0), (x1, y1, 0), (x1, y1, z1), (x1, 0, z1)),  # x = x1
+    ])
+
+
+def plate_x_stl(path, name, x, y0, y1, z0, z1):
+    """Rectangle in the plane x = const"""
+    write_stl(path, name, [((x, y0, z0), (x, y1, z0), (x, y1, z1),
+                            (x, y0, z1))])
+
 
 TANK = (0.20, 0.10, 0.15)
 GATE_X = 0.05
@@ -37,16 +95,15 @@ M_BEAD = RHO_P*math.pi/6*D**3
 LAYERS = 20
 BED_TOP = 0.058             # top of the pouring region of the beads
 WATER_BOTTOM = 0.060
-T_SETTLE = 0.5
-T_BREAK = 0.4
+T_SETTLE = 0.4
+T_BREAK = 0.3
 GATE_SPEED = 0.68
 G = 9.81
 
 
 def geometry(case):
     tri = os.path.join(case, "constant", "triSurface")
-    box_stl(os.path.join(tri, "tank.stl"), "tank", (0, 0, 0), TANK,
-            open_top=True)
+    open_box_stl(os.path.join(tri, "tank.stl"), "tank", TANK)
     plate_x_stl(os.path.join(tri, "gate.stl"), "gate", GATE_X, -0.01,
                 TANK[1] + 0.01, 0, TANK[2] + 0.01)
 

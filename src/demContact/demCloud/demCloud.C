@@ -28,6 +28,8 @@ License
 #include "demCloud.H"
 #include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
+#include "clockTime.H"
+#include "cpuTime.H"
 #include <algorithm>
 #include <cmath>
 
@@ -704,6 +706,9 @@ Foam::demCloud::demCloud
     removedNumber_(),
     nPairContacts_(0),
     nWallContacts_(0),
+    evolveTime_(0),
+    evolveCpuTime_(0),
+    nParticleSteps_(0),
     writeVTK_(true),
     vtk_(runTime, "grains")
 {
@@ -815,6 +820,9 @@ void Foam::demCloud::evolve()
         return;
     }
 
+    clockTime timer;
+    cpuTime cpuTimer;
+
     inject();
 
     deltaTDem_ = stableDeltaT();
@@ -829,8 +837,24 @@ void Foam::demCloud::evolve()
             step(dt, scalar(s + 1)/nSubCycles_);
         }
     }
+    nParticleSteps_ += scalar(size())*nSubCycles_;
 
     remove();
+
+    evolveTime_ += timer.elapsedTime();
+    evolveCpuTime_ += cpuTimer.elapsedCpuTime();
+}
+
+
+Foam::scalar Foam::demCloud::particleStepsPerSecond() const
+{
+    return evolveTime_ > 0 ? nParticleSteps_/evolveTime_ : 0;
+}
+
+
+Foam::scalar Foam::demCloud::particleStepsPerCpuSecond() const
+{
+    return evolveCpuTime_ > 0 ? nParticleSteps_/evolveCpuTime_ : 0;
 }
 
 

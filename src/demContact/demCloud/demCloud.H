@@ -271,6 +271,17 @@ private:
             label nPairContacts_;
             label nWallContacts_;
 
+        // Throughput since the start of the run
+
+            //- Wall time in evolve() [s]
+            scalar evolveTime_;
+
+            //- CPU time (all threads) in evolve() [s]
+            scalar evolveCpuTime_;
+
+            //- Particle-steps done (grains times DEM steps)
+            scalar nParticleSteps_;
+
 
         // Output
 
@@ -450,6 +461,12 @@ public:
 
             //- Number of neighbour-list rebuilds so far
             inline label nRebuilds() const;
+
+            //- Particle-steps per second of wall time in evolve() so far
+            scalar particleStepsPerSecond() const;
+
+            //- Particle-steps per second of CPU time (all threads)
+            scalar particleStepsPerCpuSecond() const;
 
             //- Domain box
             inline const boundBox& domain() const;

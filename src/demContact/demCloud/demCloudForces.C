@@ -76,14 +76,21 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
             const scalar sumR = Ri + Rj;
             const scalar dSqr = magSqr(r);
 
-            if (dSqr >= sqr(sumR) || dSqr <= 0)
+            if (dSqr >= sqr(sumR))
+            {
+                pairXi_[k] = Zero;
+                continue;
+            }
+
+            // (sqrt may round a touching pair to zero overlap)
+            const scalar dist = sqrt(dSqr);
+            if (dist >= sumR || dist <= 0)
             {
                 pairXi_[k] = Zero;
                 continue;
             }
             ++nPair;
 
-            const scalar dist = sqrt(dSqr);
             c.delta = sumR - dist;
             c.normal = r/dist;
 
@@ -142,6 +149,10 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
 
             for (const wallContact& w : wc)
             {
+                if (w.distance >= Ri)
+                {
+                    continue;
+                }
                 ++nWall;
 
                 // History: the old contact with the same wall and the

@@ -390,7 +390,11 @@ bool Foam::demCloud::writeObject
     Info<< "Grains: " << size() << " particles, "
         << contactsPerParticle() << " contacts per particle, "
         << nSubCycles_ << " sub-cycles of " << deltaTDem_ << " s, kinetic"
-        << " energy " << kineticEnergy() << " J" << endl;
+        << " energy " << kineticEnergy() << " J" << nl
+        << "    DEM: " << particleStepsPerSecond() << " particle-steps/s ("
+        << evolveTime_ << " s in evolve), " << particleStepsPerCpuSecond()
+        << " per CPU second (" << evolveCpuTime_ << " s), " << nRebuilds_
+        << " neighbour-list rebuilds" << endl;
 
     return ok;
 }

@@ -32,8 +32,7 @@ License
 Foam::demSphInteraction::demSphInteraction()
 :
     // Placeholder cell size: compute() sets the kernel support
-    grainCells_(1),
-    fluidCells_(1)
+    grainCells_(1)
 {}
 
 

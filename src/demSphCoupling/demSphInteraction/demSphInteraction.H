@@ -49,12 +49,17 @@ Description
     superficial density), so S_i is the kernel-weighted amount of fluid
     around the grain: ~1 in the bulk, ~1/2 on a free surface, 0 in air.
 
-    Neighbour search: two cross lists within the kernel support radius,
-    grains around each fluid particle and fluid around each grain, each
-    from a cellLinkedList of the other set.  All loops are gathers over a
-    fixed neighbour order (OpenMP static schedule), so the results do not
-    depend on the thread count.  Storage grows only: no allocation once the
-    particle and pair counts have peaked.
+    Neighbour search: the grains are binned in a cellLinkedList with cells
+    of the kernel support; only the fluid particles inside the grains'
+    bounding box grown by the support are queried (a cross neighbourList;
+    the others see no grain: eps = 1, no force), which matters because the
+    cell list clamps far query points into its boundary cells.  The
+    grain-to-fluid lists are the transpose of the fluid-to-grain ones (a
+    counting sort in fluid order), so both sides use the same pairs and the
+    same cached W_ai.  All force loops are gathers over a fixed neighbour
+    order (OpenMP static schedule), so the results do not depend on the
+    thread count.  Storage grows only: no allocation once the particle and
+    pair counts have peaked.
 
 SourceFiles
     demSphInteraction.C
@@ -86,17 +91,25 @@ class demSphInteraction
         //- Grains binned, searched from the fluid particles
         cellLinkedList grainCells_;
 
-        //- Fluid particles binned, searched from the grains
-        cellLinkedList fluidCells_;
+        //- Fluid particles queried (inside the grains' grown box): their
+        //  indices and positions
+        DynamicList<label> queryFluid_;
+        DynamicList<point> queryPoints_;
 
-        //- Grains within the kernel support of each fluid particle
+        //- Grains within the kernel support of each queried fluid particle
         neighbourList fluidGrains_;
-
-        //- Fluid particles within the kernel support of each grain
-        neighbourList grainFluid_;
 
         //- W_ai for each pair of fluidGrains_ (CSR order)
         DynamicList<scalar> Wfg_;
+
+        //- Transpose: for each grain (CSR offsets grainStart_) its pairs
+        //  (index into fluidGrains_) and fluid particles, in fluid order
+        DynamicList<label> grainStart_;
+        DynamicList<label> grainPair_;
+        DynamicList<label> grainFluid_;
+
+        //- Fill cursors of the transpose
+        DynamicList<label> grainFill_;
 
         //- Grain volumes V_i
         DynamicList<scalar> Vg_;

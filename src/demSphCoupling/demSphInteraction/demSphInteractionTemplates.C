@@ -27,6 +27,7 @@ License
 
 #include "demSphInteraction.H"
 #include "mathematicalConstants.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -53,7 +54,6 @@ void Foam::demSphInteraction::compute
     if (radius != grainCells_.cellSize())
     {
         grainCells_.setCellSize(radius);
-        fluidCells_.setCellSize(radius);
     }
 
     // DynamicList::setSize reallocates only above its capacity
@@ -64,34 +64,95 @@ void Foam::demSphInteraction::compute
     epsG_.setSize(ng);
     UfG_.setSize(ng);
     Fg_.setSize(ng);
+    grainStart_.setSize(ng + 1);
 
     forAll(dg, i)
     {
         Vg_[i] = constant::mathematical::pi/6*dg[i]*dg[i]*dg[i];
     }
 
-    // Neighbour search, both ways.  Both lists test the same squared
-    // distance |xf - xg|^2 < radius^2, so they hold the same pairs.
-    grainCells_.build(xg);
-    fluidGrains_.buildCross(grainCells_, xg, xf, radius);
-    fluidCells_.build(xf);
-    grainFluid_.buildCross(fluidCells_, xf, xg, radius);
+    // Fluid particles that can see a grain: inside the grains' bounding
+    // box grown by the support
+    queryFluid_.clear();
+    queryPoints_.clear();
+    if (ng)
+    {
+        point lo(xg[0]), hi(xg[0]);
+        for (const point& p : xg)
+        {
+            lo = min(lo, p);
+            hi = max(hi, p);
+        }
+        const vector grow(vector::uniform(radius));
+        const boundBox bb(lo - grow, hi + grow);
+        forAll(xf, a)
+        {
+            if (bb.contains(xf[a]))
+            {
+                queryFluid_.append(a);
+                queryPoints_.append(xf[a]);
+            }
+        }
+        grainCells_.build(xg);
+    }
+    const label nq = queryFluid_.size();
+    fluidGrains_.buildCross(grainCells_, xg, queryPoints_, radius);
+    const label nPairs = nq ? fluidGrains_.nPairs() : 0;
+    const labelList& nbr = fluidGrains_.neighbours();
 
-    Wfg_.setSize(fluidGrains_.nPairs());
+    Wfg_.setSize(nPairs);
 
-    // Fluid fraction at the fluid particles, caching W_ai
+    // Fluid fraction: 1 away from the grains, the kernel sum near them
+    // (W_ai cached per pair)
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < nf; ++a)
     {
+        epsf[a] = 1;
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label q = 0; q < nq; ++q)
+    {
+        const label a = queryFluid_[q];
         scalar solid = 0;
-        for (label n = fluidGrains_.begin(a); n < fluidGrains_.end(a); ++n)
+        for (label n = fluidGrains_.begin(q); n < fluidGrains_.end(q); ++n)
         {
-            const label i = fluidGrains_.neighbours()[n];
+            const label i = nbr[n];
             const scalar W = kernel.W(mag(xf[a] - xg[i]));
             Wfg_[n] = W;
             solid += Vg_[i]*W;
         }
         epsf[a] = max(1 - solid, epsMin);
+    }
+
+    // Transpose to grain-to-fluid lists, in fluid order (counting sort)
+    for (label i = 0; i <= ng; ++i)
+    {
+        grainStart_[i] = 0;
+    }
+    for (label n = 0; n < nPairs; ++n)
+    {
+        ++grainStart_[nbr[n] + 1];
+    }
+    for (label i = 0; i < ng; ++i)
+    {
+        grainStart_[i + 1] += grainStart_[i];
+    }
+    grainPair_.setSize(nPairs);
+    grainFluid_.setSize(nPairs);
+    grainFill_.setSize(ng);
+    for (label i = 0; i < ng; ++i)
+    {
+        grainFill_[i] = grainStart_[i];
+    }
+    for (label q = 0; q < nq; ++q)
+    {
+        for (label n = fluidGrains_.begin(q); n < fluidGrains_.end(q); ++n)
+        {
+            const label k = grainFill_[nbr[n]]++;
+            grainPair_[k] = n;
+            grainFluid_[k] = queryFluid_[q];
+        }
     }
 
     // Shepard interpolation to the grains and the force on them
@@ -101,10 +162,10 @@ void Foam::demSphInteraction::compute
         scalar S = 0;
         scalar epsS = 0;
         vector US = Zero;
-        for (label n = grainFluid_.begin(i); n < grainFluid_.end(i); ++n)
+        for (label k = grainStart_[i]; k < grainStart_[i + 1]; ++k)
         {
-            const label a = grainFluid_.neighbours()[n];
-            const scalar VW = Vf[a]*kernel.W(mag(xf[a] - xg[i]));
+            const label a = grainFluid_[k];
+            const scalar VW = Vf[a]*Wfg_[grainPair_[k]];
             S += VW;
             epsS += VW*epsf[a];
             US += VW*Uf[a];
@@ -131,18 +192,27 @@ void Foam::demSphInteraction::compute
         Fg[i] = Fg_[i];
     }
 
-    // Reaction on the fluid, weights V_a W_ai / S_i (sum to 1 over a)
+    // Reaction on the fluid, weights V_a W_ai / S_i (sum to 1 over a): the
+    // same products V_a W_ai as in S_i
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < nf; ++a)
     {
+        fInt[a] = Zero;
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label q = 0; q < nq; ++q)
+    {
+        const label a = queryFluid_[q];
         vector f = Zero;
-        for (label n = fluidGrains_.begin(a); n < fluidGrains_.end(a); ++n)
+        for (label n = fluidGrains_.begin(q); n < fluidGrains_.end(q); ++n)
         {
-            const label i = fluidGrains_.neighbours()[n];
+            const label i = nbr[n];
             f -= (Vf[a]*Wfg_[n]*invS_[i])*Fg_[i];
         }
         fInt[a] = f;
     }
 }
+
 
 // ************************************************************************* //

@@ -207,6 +207,18 @@ void Foam::sphCloud::readParameters()
         }
     }
 
+    // Density re-initialisation (Colagrossi & Landrini 2003): off unless
+    // asked for
+    reinitInterval_ =
+        dict.subOrEmptyDict("densityReinitialisation")
+       .lookupOrDefault<label>("interval", 0);
+    if (reinitInterval_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'densityReinitialisation/interval' must be >= 0, got "
+            << reinitInterval_ << exit(FatalIOError);
+    }
+
     // Settling
     if (dict.found("damping"))
     {
@@ -585,6 +597,34 @@ void Foam::sphCloud::calcForces()
 }
 
 
+void Foam::sphCloud::reinitialiseDensity()
+{
+    const double t0 = now();
+
+    if (isA<sphKernels::cubicSpline>(*kernel_))
+    {
+        shepardSweep(refCast<const sphKernels::cubicSpline>(*kernel_));
+    }
+    else if (isA<sphKernels::wendlandC2>(*kernel_))
+    {
+        shepardSweep(refCast<const sphKernels::wendlandC2>(*kernel_));
+    }
+    else
+    {
+        shepardSweep(*kernel_);
+    }
+
+    const label n = size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        rho_[i] = drhodt_[i];
+    }
+
+    timings_.forces += now() - t0;
+}
+
+
 Foam::scalar Foam::sphCloud::wallDisplacement() const
 {
     // Rigid motion: |U(x)| = |omega ^ x + U0| is convex in x, so its
@@ -842,6 +882,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     forceCoeff_(0.25),
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
+    reinitInterval_(0),
     dampingEnd_(-GREAT),
     dampingTimeScale_(1),
     domain_(),
@@ -1068,6 +1109,13 @@ void Foam::sphCloud::evolve()
     }
     maxDisp_ += maxStep;
     const double t4 = now();
+
+    // Optional Shepard filter of the density, on the new positions
+    if (reinitInterval_ && time_.timeIndex() % reinitInterval_ == 0)
+    {
+        pack(0, false);
+        reinitialiseDensity();
+    }
 
     // Forces at the new positions and density, the velocity predicted
     pack(dtHalf, true);

@@ -103,6 +103,7 @@ Usage
     domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
     densityRange    (0.5 2);        // optional: rho/(eps rho0) allowed
     damping         { endTime 0.3; timeScale 0.02; } // optional settling
+    densityReinitialisation { interval 20; }      // optional Shepard filter
     profiling       false;          // optional: time split at write times
 
     initialFluid
@@ -246,6 +247,10 @@ private:
             //- Allowed range of rho/(eps rho0)
             scalar rhoRatioMin_;
             scalar rhoRatioMax_;
+
+            //- Shepard density re-initialisation every reinitInterval_
+            //  steps (0: never)
+            label reinitInterval_;
 
             //- Settling: velocity relaxation until dampingEnd_
             scalar dampingEnd_;
@@ -403,6 +408,13 @@ private:
         //- Pressure and viscous sweep: dUdtNew_ (with gravity and fInt)
         template<class Kernel>
         void forceSweep(const Kernel& kernel);
+
+        //- Shepard-filtered density sum m W/sum V W into drhodt_
+        template<class Kernel>
+        void shepardSweep(const Kernel& kernel);
+
+        //- Re-initialise the density with the Shepard filter
+        void reinitialiseDensity();
 
         //- Dispatch a sweep on the kernel type
         void calcDensityRates();

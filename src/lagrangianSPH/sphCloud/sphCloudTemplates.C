@@ -62,7 +62,6 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 {
     const label n = size();
     const scalar R = kernel.support() + maxDisp_;
-    const scalar bigR2 = 4*sqr(kernel.support());
 
     const scalar xsphEps = xsphEps_;
     const scalar ddCoeff = 2*deltaSPH_*h_*eos_.c();
@@ -113,17 +112,15 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             R,
             [&](const label b, const label e)
             {
-                for (label j0 = b; j0 < e; j0 += simdWidth)
+                scalar lR = 0, lD = 0, lVx = 0, lVy = 0, lVz = 0;
+
+                #pragma omp simd reduction(+:lR, lD, lVx, lVy, lVz)
+                for (label j = b; j < e; ++j)
                 {
-                    #pragma omp simd
-                    for (label l = 0; l < simdWidth; ++l)
-                    {
-                        const label j = j0 + l;
                         const scalar dx = xi - x[j];
                         const scalar dy = yi - y[j];
                         const scalar dz = zi - z[j];
-                        const scalar r2raw = dx*dx + dy*dy + dz*dz;
-                        const scalar r2 = j < e ? r2raw : bigR2;
+                        const scalar r2 = dx*dx + dy*dy + dz*dz;
 
                         scalar w, f;
                         kernel.evaluate(r2, w, f);
@@ -134,13 +131,13 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         const scalar uzab = uzi - uz[j];
 
                         // Continuity: m_b u_ab . grad_a W_ab
-                        sR[l] += mj*f*(uxab*dx + uyab*dy + uzab*dz);
+                        lR += mj*f*(uxab*dx + uyab*dy + uzab*dz);
 
                         // XSPH: m_b/rhoHat_ab (u_b - u_a) W_ab
                         const scalar xc = 2*mj*w/(rhoi + rho[j]);
-                        sVx[l] -= xc*uxab;
-                        sVy[l] -= xc*uyab;
-                        sVz[l] -= xc*uzab;
+                        lVx -= xc*uxab;
+                        lVy -= xc*uyab;
+                        lVz -= xc*uzab;
 
                         if (DensityDiffusion)
                         {
@@ -149,10 +146,15 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                             const scalar dRho =
                                 rhoIi - rhoI[j]
                               - (hx*dx + hy*dy + hz*dz);
-                            sD[l] += dRho*mj*invRho[j]*f*r2/(r2 + eta2);
+                            lD += dRho*mj*invRho[j]*f*r2/(r2 + eta2);
                         }
-                    }
                 }
+
+                sR[0] += lR;
+                sD[0] += lD;
+                sVx[0] += lVx;
+                sVy[0] += lVy;
+                sVz[0] += lVz;
             }
         );
 
@@ -178,7 +180,6 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
 {
     const label n = size();
     const scalar R = kernel.support() + maxDisp_;
-    const scalar bigR2 = 4*sqr(kernel.support());
 
     const scalar nu = nu_;
     const scalar eta2 = eta2_;
@@ -216,17 +217,15 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
             R,
             [&](const label b, const label e)
             {
-                for (label j0 = b; j0 < e; j0 += simdWidth)
+                scalar lAx = 0, lAy = 0, lAz = 0;
+
+                #pragma omp simd reduction(+:lAx, lAy, lAz)
+                for (label j = b; j < e; ++j)
                 {
-                    #pragma omp simd
-                    for (label l = 0; l < simdWidth; ++l)
-                    {
-                        const label j = j0 + l;
                         const scalar dx = xi - x[j];
                         const scalar dy = yi - y[j];
                         const scalar dz = zi - z[j];
-                        const scalar r2raw = dx*dx + dy*dy + dz*dz;
-                        const scalar r2 = j < e ? r2raw : bigR2;
+                        const scalar r2 = dx*dx + dy*dy + dz*dz;
 
                         scalar w, f;
                         kernel.evaluate(r2, w, f);
@@ -241,11 +240,14 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                         const scalar vc =
                             mj*nu*(invRhoi + invRho[j])*f*r2/(r2 + eta2);
 
-                        sAx[l] += pc*dx + vc*(uxi - ux[j]);
-                        sAy[l] += pc*dy + vc*(uyi - uy[j]);
-                        sAz[l] += pc*dz + vc*(uzi - uz[j]);
-                    }
+                        lAx += pc*dx + vc*(uxi - ux[j]);
+                        lAy += pc*dy + vc*(uyi - uy[j]);
+                        lAz += pc*dz + vc*(uzi - uz[j]);
                 }
+
+                sAx[0] += lAx;
+                sAy[0] += lAy;
+                sAz[0] += lAz;
             }
         );
 
@@ -258,6 +260,70 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
         }
 
         dUdtNew_[i] = vector(ax, ay, az) + g + fInt_[i]/mass_[i];
+    }
+}
+
+
+template<class Kernel>
+void Foam::sphCloud::shepardSweep(const Kernel& kernel)
+{
+    const label n = size();
+    const scalar R = kernel.support() + maxDisp_;
+
+    const scalar* __restrict__ x = sx_.cdata();
+    const scalar* __restrict__ y = sy_.cdata();
+    const scalar* __restrict__ z = sz_.cdata();
+    const scalar* __restrict__ invRho = sInvRho_.cdata();
+    const scalar* __restrict__ m = sm_.cdata();
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar xi = x[i];
+        const scalar yi = y[i];
+        const scalar zi = z[i];
+
+        scalar sM[simdWidth] = {};
+        scalar sV[simdWidth] = {};
+
+        forAllRanges
+        (
+            point(xi, yi, zi),
+            R,
+            [&](const label b, const label e)
+            {
+                scalar lM = 0, lV = 0;
+
+                #pragma omp simd reduction(+:lM, lV)
+                for (label j = b; j < e; ++j)
+                {
+                        const scalar dx = xi - x[j];
+                        const scalar dy = yi - y[j];
+                        const scalar dz = zi - z[j];
+                        const scalar r2 = dx*dx + dy*dy + dz*dz;
+
+                        scalar w, f;
+                        kernel.evaluate(r2, w, f);
+
+                        // sum m W and sum V W, the self pair included
+                        lM += m[j]*w;
+                        lV += m[j]*invRho[j]*w;
+                }
+
+                sM[0] += lM;
+                sV[0] += lV;
+            }
+        );
+
+        scalar sumM = 0, sumV = 0;
+        for (label l = 0; l < simdWidth; ++l)
+        {
+            sumM += sM[l];
+            sumV += sV[l];
+        }
+
+        // Written to drhodt_ as scratch; copied to rho_ by the caller
+        drhodt_[i] = sumM/sumV;
     }
 }
 

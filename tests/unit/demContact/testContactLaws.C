@@ -38,6 +38,7 @@ Description
 #include "hooke.H"
 #include "tsuji.H"
 #include "mindlin.H"
+#include "constantTorque.H"
 #include "contactPropertyTable.H"
 #include "IStringStream.H"
 #include "Random.H"
@@ -70,6 +71,9 @@ contactPair unitPair()
     c.Gstar = 2e7;
     c.alpha = 0.1;
     c.mu = 0.3;
+    c.omegaRel = Zero;
+    c.Istar = 1e-11;
+    c.deltaT = 1e-6;
     return c;
 }
 
@@ -260,6 +264,57 @@ TEST(contactLaws, lawsAreOddInThePair)
             ASSERT_EQ(xiA[k], -xiB[k]);
         }
     }
+}
+
+
+TEST(contactLaws, rollingResistanceTorque)
+{
+    // Default: none
+    autoPtr<rollingResistanceModel> none
+    (
+        rollingResistanceModel::New(dictOf("normalModel hertz;"))
+    );
+    EXPECT_FALSE(none->active());
+
+    autoPtr<rollingResistanceModel> ct
+    (
+        rollingResistanceModel::New
+        (
+            dictOf("rollingModel constantTorque; constantTorqueCoeffs { mu 0.01; }")
+        )
+    );
+    ASSERT_TRUE(ct->active());
+
+    contactPair c(unitPair());
+    c.omegaRel = vector(0, 30, 40);
+    const scalar Fn = 0.5;
+    // Against the relative rotation, mu_r R* Fn
+    vector M = ct->torque(c, Fn);
+    EXPECT_NEAR(mag(M), 0.01*c.Rstar*Fn, 1e-18);
+    EXPECT_NEAR((M & c.omegaRel)/(mag(M)*mag(c.omegaRel)), -1, 1e-12);
+
+    // Limited so that it does not reverse a slow rotation within a step
+    c.omegaRel = vector(1e-4, 0, 0);
+    M = ct->torque(c, Fn);
+    EXPECT_NEAR(mag(M), c.Istar*1e-4/c.deltaT, 1e-20);
+
+    // Odd in the pair
+    contactPair b(c);
+    b.normal = -c.normal;
+    b.omegaRel = -c.omegaRel;
+    const vector Mb = ct->torque(b, Fn);
+    for (direction k = 0; k < 3; ++k)
+    {
+        EXPECT_EQ(M[k], -Mb[k]);
+    }
+
+    FatalIOError.throwExceptions();
+    EXPECT_THROW
+    (
+        rollingResistanceModel::New(dictOf("rollingModel spin;")),
+        Foam::IOerror
+    );
+    FatalIOError.dontThrowExceptions();
 }
 
 

@@ -461,6 +461,51 @@ TEST(collision, freeTwoSphereCollisionConservesMomentum)
 }
 
 
+TEST(rolling, constantTorqueDeceleratesRollingSphere)
+{
+    // A sphere rolling without slip on a floor against a rolling
+    // resistance couple mu_r R m g decelerates at 5/7 mu_r g
+    const scalar muR = 0.05, g = 9.81, v0 = 0.1, dS = 0.01;
+    const fileName dir
+    (
+        makeCase
+        (
+            laws() + materials(0.9, 0.5)
+          + "rollingModel constantTorque; constantTorqueCoeffs { mu "
+          + num(muR) + "; }\n",
+            floorWall,
+            "(0 0 -9.81)",
+            1e-4
+        )
+    );
+    writePlaneSTL(dir/"constant"/"triSurface"/"floor.stl", 0.5, 2);
+    autoPtr<Time> runTime(makeTime(dir));
+    wallList walls(runTime());
+    demCloud grains(runTime(), walls);
+
+    // Resting on the floor (static overlap), rolling along +x
+    const scalar mS = rhoGlass*constant::mathematical::pi/6*pow3(dS);
+    const auto& p = grains.pairProperties()(0, grains.wallMaterials()[0]);
+    const scalar K = 4.0/3.0*p.Estar*Foam::sqrt(0.5*dS);
+    const scalar delta0 = Foam::pow(mS*g/K, 2.0/3.0);
+    grains.addParticle(point(-0.1, 0, 0.5*dS - delta0), vector(v0, 0, 0),
+        vector(0, v0/(0.5*dS), 0), dS, 0);
+
+    while (runTime().value() < 0.1 - 1e-12)
+    {
+        ++runTime();
+        walls.move();
+        grains.evolve();
+    }
+    const scalar vTheory = v0 - 5.0/7.0*muR*g*0.1;
+    EXPECT_NEAR(grains.U()[0].x(), vTheory, 0.02*vTheory);
+    EXPECT_NEAR(grains.omega()[0].y()*0.5*dS, grains.U()[0].x(), 0.01*vTheory);
+    std::cout
+        << "    rolling resistance: v(0.1 s) " << grains.U()[0].x()
+        << ", theory " << vTheory << std::endl;
+}
+
+
 TEST(drum, sphereCarriedUpByFriction)
 {
     const scalar Rd = 0.1, dS = 0.01, Omega = 2, mu = 0.8, g = 9.81;

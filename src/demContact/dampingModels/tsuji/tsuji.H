@@ -95,7 +95,10 @@ public:
         //- -alpha sqrt(m* F_e/delta) v_n
         virtual scalar force(const contactPair& c, const scalar Fe) const
         {
-            return -c.alpha*sqrt(c.mstar*Fe/c.delta)*c.vn();
+            return
+                c.delta > 0
+              ? -c.alpha*sqrt(c.mstar*Fe/c.delta)*c.vn()
+              : 0;
         }
 };
 

@@ -156,8 +156,15 @@ void Foam::functionObjects::particleMassFlow::initialise()
         }
         forAll(booksPtr->species(), s)
         {
-            groupCloud.append(cloudi);
-            groupSpecies.append(s);
+            if
+            (
+                speciesNames_.empty()
+             || speciesNames_.found(booksPtr->species()[s])
+            )
+            {
+                groupCloud.append(cloudi);
+                groupSpecies.append(s);
+            }
         }
     }
     groupCloud_.transfer(groupCloud);
@@ -351,6 +358,7 @@ Foam::functionObjects::particleMassFlow::particleMassFlow
     stateFunctionObject(name, runTime),
     writeFile(time_, name, "massFlow", dict),
     cloudNames_({"fluid", "grains"}),
+    speciesNames_(),
     window_(1),
     purityZone_("SRZ"),
     puritySpecies_("PET"),
@@ -402,6 +410,7 @@ bool Foam::functionObjects::particleMassFlow::read(const dictionary& dict)
     (
         "clouds", wordList({"fluid", "grains"})
     );
+    speciesNames_ = dict.lookupOrDefault<wordList>("species", wordList());
     window_ = dict.lookupOrDefault<scalar>("window", 1);
     if (!(window_ > 0))
     {

@@ -67,6 +67,7 @@ Usage
             type            particleMassFlow;
             libs            (dempsphFunctionObjects);
             clouds          (fluid grains);     // optional, default shown
+            species         (water PET PP);     // optional, default: all
             window          1;                  // s, rate window
             purity
             {
@@ -119,6 +120,9 @@ class particleMassFlow
 
         //- Names of the clouds
         wordList cloudNames_;
+
+        //- Species to log (empty: all species of the clouds' books)
+        wordList speciesNames_;
 
         //- Rate window (s)
         scalar window_;

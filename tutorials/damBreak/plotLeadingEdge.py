@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Surge front of the dam break against Martin & Moyce (1952).
+
+Reads postProcessing/leadingEdge/<startTime>/sphLeadingEdge.dat (time,
+front x from the back wall), the gate removal time t0 from
+constant/wallProperties and a, g from the case, and plots Z = x/a against
+T = (t - t0) sqrt(2 g/a) with the experiment:
+
+    Martin, J.C. & Moyce, W.J. (1952). An experimental study of the
+    collapse of liquid columns on a rigid horizontal plane.  Phil. Trans.
+    R. Soc. Lond. A 244, 312-324 (column height 2a, n^2 = 2), data
+    digitised as in ../../../shared/reference/martin-moyce-1952-n2.csv.
+
+Prints the deviation (Z_sph - Z_exp)/Z_exp at T = 1, 2 and 2.5 against
+both digitisations.  Exit status 0; 2 if the data are missing.
+"""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+a = 0.2                         # column width, m (constant/sphProperties)
+g = 9.81
+
+
+def gateTime():
+    text = open("constant/wallProperties").read()
+    gate = text[text.index("gate"):]
+    return float(re.search(r"removeAt\s+([0-9.eE+-]+)\s*;", gate).group(1))
+
+
+def reference():
+    here = os.path.dirname(os.path.abspath(__file__))
+    candidates = [
+        os.path.join(here, "../../../shared/reference/martin-moyce-1952-n2.csv"),
+        os.path.join(here, "martinMoyce1952.csv"),
+    ]
+    for c in candidates:
+        if os.path.isfile(c):
+            sets = {}
+            for line in open(c):
+                if line.startswith("#") or line.startswith("set"):
+                    continue
+                s, T, Z = line.strip().split(",")
+                sets.setdefault(s, []).append((float(T), float(Z)))
+            return {k: np.array(v) for k, v in sets.items()}, c
+    return None, None
+
+
+def main():
+    files = sorted(glob.glob("postProcessing/leadingEdge/*/sphLeadingEdge.dat"))
+    if not files:
+        print("plotLeadingEdge: no postProcessing/leadingEdge data")
+        return 2
+    data = np.vstack([np.loadtxt(f, comments="#", ndmin=2) for f in files])
+    data = data[np.argsort(data[:, 0])]
+    t0 = gateTime()
+    T = (data[:, 0] - t0)*np.sqrt(2*g/a)
+    Z = data[:, 1]/a
+    keep = T >= 0
+    T, Z = T[keep], Z[keep]
+
+    ref, refFile = reference()
+    if ref is None:
+        print("plotLeadingEdge: Martin & Moyce data not found")
+        return 2
+
+    print("Dam break front, Z = x/a against T = t sqrt(2g/a), gate at t0 = %g s"
+          % t0)
+    print("Reference: Martin & Moyce (1952), %s" % refFile)
+    print("%6s %9s %9s %9s %9s %9s" % ("T", "Z_sph", "Z_expC", "dev_C",
+                                       "Z_expA", "dev_A"))
+    for Tq in (1.0, 2.0, 2.5):
+        if Tq > T.max():
+            print("%6.2f  (not reached: run ends at T = %.2f)" % (Tq, T.max()))
+            continue
+        zs = np.interp(Tq, T, Z)
+        row = "%6.2f %9.3f" % (Tq, zs)
+        for s in ("C", "A"):
+            r = ref[s]
+            if r[:, 0].min() <= Tq <= r[:, 0].max():
+                ze = np.interp(Tq, r[:, 0], r[:, 1])
+                row += " %9.3f %+8.1f%%" % (ze, 100*(zs - ze)/ze)
+            else:
+                row += " %9s %9s" % ("-", "-")
+        print(row)
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("plotLeadingEdge: matplotlib missing, no leadingEdge.png")
+        return 0
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.plot(T, Z, "-", color="C0", label="dempsphFoam SPH, dx = %s" % dxLabel())
+    ax.plot(ref["C"][:, 0], ref["C"][:, 1], "o", mfc="none", color="k",
+            label="Martin & Moyce (1952), digitised set C")
+    ax.plot(ref["A"][:, 0], ref["A"][:, 1], "s", mfc="none", color="0.5",
+            label="Martin & Moyce (1952), digitised set A")
+    ax.set_xlim(0, max(3.0, min(T.max(), 4)))
+    ax.set_ylim(1, None)
+    ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
+    ax.set_ylabel(r"$Z = x/a$")
+    ax.set_title("Dam break, column a x 2a: surge front")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig("leadingEdge.png", dpi=120)
+    print("Written leadingEdge.png")
+    return 0
+
+
+def dxLabel():
+    m = re.search(r"^dx\s+([0-9.eE+-]+)\s*;", open("constant/sphProperties").read(),
+                  re.M)
+    if not m:
+        return "?"
+    dx = float(m.group(1))
+    return "a/%g" % round(a/dx)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
