@@ -101,8 +101,12 @@ def main():
             label="Martin & Moyce (1952), digitised set C")
     ax.plot(ref["A"][:, 0], ref["A"][:, 1], "s", mfc="none", color="0.5",
             label="Martin & Moyce (1952), digitised set A")
-    ax.set_xlim(0, max(3.0, min(T.max(), 4)))
-    ax.set_ylim(1, None)
+    xmax = max(3.0, min(T.max(), 4))
+    ax.set_xlim(0, xmax)
+    zmax = max(Z[T <= xmax].max(),
+               ref["C"][ref["C"][:, 0] <= xmax, 1].max(),
+               ref["A"][ref["A"][:, 0] <= xmax, 1].max())
+    ax.set_ylim(1, 1.05*zmax)
     ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
     ax.set_ylabel(r"$Z = x/a$")
     ax.set_title("Dam break, column a x 2a: surge front")

@@ -2,9 +2,9 @@
 """Packing fraction of the poured beads against time (tutorial demPacking).
 
 Reads <time>/grains/{positions,d} of every time folder of the case, takes
-the solid volume fraction of a measurement box in the core of the bed (away
-from the walls by three diameters, between three diameters above the floor
-and half the final bed height), the kinetic energy from log.dempsphFoam,
+the solid volume fraction of a measurement box in the core of the bed (three
+diameters from the side walls, two from the floor and from the final top of
+the bed), the kinetic energy from log.dempsphFoam,
 and writes packingFraction.dat and packingFraction.png.
 
 Usage: packingFraction.py [case]  (default: the current folder)
@@ -73,8 +73,14 @@ def main():
     d_end = read_field(os.path.join(case, times[-1][1], "grains", "d"))
     dm = float(np.mean(d_end))
     top = float(np.percentile(x_end[:, 2], 98)) if len(x_end) else 0.0
-    lo = np.array([3 * dm, 3 * dm, 3 * dm])
-    hi = np.array([L - 3 * dm, L - 3 * dm, max(0.5 * top, 4 * dm)])
+    # Measurement box: three diameters from the side walls, two from the
+    # floor and the top of the bed (thin beds: the whole height)
+    if top > 6 * dm:
+        zlo, zhi = 2 * dm, top - 2 * dm
+    else:
+        zlo, zhi = 0.0, max(top, dm)
+    lo = np.array([3 * dm, 3 * dm, zlo])
+    hi = np.array([L - 3 * dm, L - 3 * dm, zhi])
 
     rows = []
     for t, name in times:

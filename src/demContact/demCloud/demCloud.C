@@ -116,6 +116,16 @@ void Foam::demCloud::readModels()
         new contactPropertyTable(materials_, dict_, normal_(), damping_())
     );
 
+    DynamicList<label> moving;
+    forAll(walls_, walli)
+    {
+        if (walls_[walli].moving())
+        {
+            moving.append(walli);
+        }
+    }
+    movingWalls_.transfer(moving);
+
     wallMaterial_.setSize(walls_.size());
     forAll(walls_, walli)
     {
@@ -231,31 +241,7 @@ void Foam::demCloud::readInjectionAndRemoval()
     }
 
     // Removal zones
-    zoneNames_.setSize(1, "domain");
-    const dictionary* remPtr = dict_.findDict("removalZones");
-    if (remPtr)
-    {
-        for (const entry& e : *remPtr)
-        {
-            if (!e.isDict())
-            {
-                FatalIOErrorInFunction(*remPtr)
-                    << "entry '" << e.keyword() << "' of 'removalZones'"
-                    << " must be a dictionary { type box; ... }" << nl
-                    << exit(FatalIOError);
-            }
-            removalZones_.append(particleRegion::New(e.dict(), time_));
-            zoneNames_.append(e.keyword());
-        }
-    }
-
-    removedMass_.setSize(zoneNames_.size());
-    removedNumber_.setSize(zoneNames_.size());
-    forAll(zoneNames_, zonei)
-    {
-        removedMass_[zonei].setSize(materials_.size(), 0);
-        removedNumber_[zonei].setSize(materials_.size(), 0);
-    }
+    zones_.reset(new particleRemovalZones(dict_, time_));
 }
 
 
@@ -316,15 +302,21 @@ void Foam::demCloud::gather(const labelUList& order)
 }
 
 
-bool Foam::demCloud::needRebuild() const
+bool Foam::demCloud::needRebuild(const scalar fraction) const
 {
     const label n = size();
-    if (x0_.size() != n || nbrStart_.size() != n + 1)
+    if
+    (
+        x0_.size() != n
+     || nbrStart_.size() != n + 1
+     || wallCandStart_.size() != n + 1
+    )
     {
         return true;
     }
 
     const scalar limitSqr = sqr(0.5*skinFactor_*(cutoff_/(1 + skinFactor_)));
+    const label nMoving = movingWalls_.size();
     bool moved = false;
 
     #pragma omp parallel for reduction(||:moved) if(n >= minParallelSize)
@@ -334,13 +326,62 @@ bool Foam::demCloud::needRebuild() const
         {
             moved = true;
         }
+        for (label k = 0; k < nMoving; ++k)
+        {
+            const point pb(walls_[movingWalls_[k]].bodyPoint(x_[i], fraction));
+            if (magSqr(pb - xBody0_[i*nMoving + k]) > limitSqr)
+            {
+                moved = true;
+            }
+        }
     }
 
     return moved;
 }
 
 
-void Foam::demCloud::rebuildNeighbours()
+void Foam::demCloud::buildWallCandidates(const scalar fraction)
+{
+    const label n = size();
+    const scalar skin = skinFactor_*(cutoff_/(1 + skinFactor_));
+    const label nMoving = movingWalls_.size();
+
+    wallCandStart_.setSize(n + 1);
+    wallCandWall_.clear();
+    wallCandFace_.clear();
+    xBody0_.setSize(n*nMoving);
+
+    DynamicList<label> faces;
+    for (label i = 0; i < n; ++i)
+    {
+        wallCandStart_[i] = wallCandFace_.size();
+        label k = 0;
+        forAll(walls_, walli)
+        {
+            const triSurfaceWall& w = walls_[walli];
+            const point pb(w.bodyPoint(x_[i], fraction));
+            if (w.moving())
+            {
+                xBody0_[i*nMoving + k++] = pb;
+            }
+            faces.clear();
+            w.candidateFaces(pb, 0.5*d_[i] + skin, faces);
+
+            // Triangle order: contacts are then found in the same order
+            // whatever the superset (exact restarts)
+            std::sort(faces.begin(), faces.end());
+            for (const label f : faces)
+            {
+                wallCandWall_.append(walli);
+                wallCandFace_.append(f);
+            }
+        }
+    }
+    wallCandStart_[n] = wallCandFace_.size();
+}
+
+
+void Foam::demCloud::rebuildNeighbours(const scalar fraction)
 {
     const label n = size();
     ++nRebuilds_;
@@ -433,6 +474,8 @@ void Foam::demCloud::rebuildNeighbours()
             }
         }
     }
+
+    buildWallCandidates(fraction);
 
     x0_ = x_;
     rebuild_ = false;
@@ -539,9 +582,9 @@ void Foam::demCloud::step(const scalar dt, const scalar fraction)
         omegaPred_[i] = omega_[i] + (0.5*dt)*alpha;
     }
 
-    if (rebuild_ || needRebuild())
+    if (rebuild_ || needRebuild(fraction))
     {
-        rebuildNeighbours();
+        rebuildNeighbours(fraction);
     }
 
     calcForces(dt, fraction);
@@ -577,6 +620,7 @@ void Foam::demCloud::inject()
                 nextId_, newX[k], inj.U0(), Zero, newD[k],
                 materials_[newS[k]].rho(), newS[k]
             );
+            ledger_->recordFed(newS[k], mass_.last());
         }
     }
 }
@@ -585,35 +629,25 @@ void Foam::demCloud::inject()
 void Foam::demCloud::remove()
 {
     const label n = size();
-    DynamicList<label> keep(n);
+    const particleRemovalZones& zones = *zones_;
+    zones.flag(x_, zoneOf_);
 
+    DynamicList<label> keep(n);
     for (label i = 0; i < n; ++i)
     {
-        label zone = -1;
-        if (!domain_.contains(x_[i]))
+        label slot = zoneOf_[i];
+        if (slot < 0 && !domain_.contains(x_[i]))
         {
-            zone = 0;
-        }
-        else
-        {
-            forAll(removalZones_, z)
-            {
-                if (removalZones_[z].inside(x_[i]))
-                {
-                    zone = z + 1;
-                    break;
-                }
-            }
+            slot = zones.outOfDomain();
         }
 
-        if (zone < 0)
+        if (slot < 0)
         {
             keep.append(i);
         }
         else
         {
-            removedMass_[zone][species_[i]] += mass_[i];
-            ++removedNumber_[zone][species_[i]];
+            ledger_->recordRemoved(slot, species_[i], mass_[i]);
         }
     }
 
@@ -691,6 +725,11 @@ Foam::demCloud::demCloud
     cutoff_(1),
     rebuild_(true),
     nRebuilds_(0),
+    wallCandStart_(),
+    wallCandWall_(),
+    wallCandFace_(),
+    xBody0_(),
+    movingWalls_(),
     pairXi_(),
     subCycle_(true),
     rayleighFraction_(0.2),
@@ -700,10 +739,9 @@ Foam::demCloud::demCloud
     deltaTDem_(0),
     injectors_(),
     domain_(boundBox::greatBox),
-    removalZones_(),
-    zoneNames_(),
-    removedMass_(),
-    removedNumber_(),
+    zones_(),
+    ledger_(),
+    zoneOf_(),
     nPairContacts_(0),
     nWallContacts_(0),
     evolveTime_(0),
@@ -715,6 +753,21 @@ Foam::demCloud::demCloud
     readModels();
     readInjectionAndRemoval();
     readState();
+
+    // Mass books: continued from the start time, or opened with the
+    // grains present
+    ledger_.reset
+    (
+        new particleMassLedger(runTime, name(), speciesNames_,
+            zones_->slotNames())
+    );
+    if (!ledger_->restarted())
+    {
+        forAll(x_, i)
+        {
+            ledger_->recordInitial(species_[i], mass_[i]);
+        }
+    }
 
     Info<< "Grains: " << size() << " particles, materials " << speciesNames_
         << ", " << injectors_.size() << " injectors, domain " << domain_
@@ -732,7 +785,37 @@ Foam::label Foam::demCloud::speciesIndex(const word& name) const
 
 Foam::label Foam::demCloud::removalZoneIndex(const word& name) const
 {
-    return zoneNames_.find(name);
+    return ledger_->findSlot(name);
+}
+
+
+Foam::List<Foam::scalarList> Foam::demCloud::removedMass() const
+{
+    const particleMassLedger& books = *ledger_;
+    List<scalarList> m(books.slots().size(), scalarList(materials_.size()));
+    forAll(m, sloti)
+    {
+        forAll(m[sloti], s)
+        {
+            m[sloti][s] = books.removed(sloti, s).mass();
+        }
+    }
+    return m;
+}
+
+
+Foam::List<Foam::labelList> Foam::demCloud::removedNumber() const
+{
+    const particleMassLedger& books = *ledger_;
+    List<labelList> num(books.slots().size(), labelList(materials_.size()));
+    forAll(num, sloti)
+    {
+        forAll(num[sloti], s)
+        {
+            num[sloti][s] = books.removed(sloti, s).count();
+        }
+    }
+    return num;
 }
 
 

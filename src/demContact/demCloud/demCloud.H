@@ -62,8 +62,11 @@ Description
         reordering, rebuilds, injection, removal and restarts.
 
     Injection (demInjector) and removal: grains leaving the domain box or
-    entering a removal zone are deleted and their mass and number counted
-    per zone and species, cumulative (removedMass(), removedNumber()).
+    entering a removal zone (particleRemovalZones) are deleted; initial,
+    fed and removed mass and number per slot and species are booked,
+    cumulative, in a particleMassLedger ("grains:massLedger", restart file
+    <time>/grains/massLedger) that the particleMassFlow function object
+    reads.
 
 Usage
     \verbatim
@@ -86,7 +89,7 @@ Usage
     subCycle            yes;        // no: the solver step is the DEM step
     neighbourSkin       0.25;       // times the largest diameter
     domain { min (..); max (..); }  // default: walls and injectors + 10 %
-    removalZones { sink { type box; min (..); max (..); } }
+    removeZones { sink { type box; min (..); max (..); } }  // or removalZones
     injection { pour { ... } }      // see demInjector
     writeVTK            yes;
     \endverbatim
@@ -116,6 +119,8 @@ SourceFiles
 #include "contactPropertyTable.H"
 #include "demInjector.H"
 #include "particleRegion.H"
+#include "particleRemovalZones.H"
+#include "particleMassLedger.H"
 #include "Switch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -227,6 +232,24 @@ private:
             label nRebuilds_;
 
 
+        // Wall candidates (Verlet lists of triangles, per grain)
+
+            //- Offsets into wallCandWall_/wallCandFace_ (size + 1)
+            labelList wallCandStart_;
+
+            //- Wall and triangle of each candidate, grouped by wall and
+            //  sorted by triangle within a wall
+            DynamicList<label> wallCandWall_;
+            DynamicList<label> wallCandFace_;
+
+            //- Body-frame position of each grain for each moving wall at
+            //  the last build (grain-major)
+            DynamicField<point> xBody0_;
+
+            //- Indices of the moving walls
+            labelList movingWalls_;
+
+
         // Contact history
 
             //- Tangential spring of each neighbour slot
@@ -255,15 +278,16 @@ private:
             //- Domain box (grains outside are removed)
             boundBox domain_;
 
-            //- Removal zones
-            PtrList<particleRegion> removalZones_;
+            //- Removal zones (particleRemovalZones: 'removeZones' or
+            //  'removalZones')
+            autoPtr<particleRemovalZones> zones_;
 
-            //- Zone names: "domain" first, then the removal zones
-            wordList zoneNames_;
+            //- Mass books: initial, fed, removed per slot (zones, then
+            //  outOfDomain) and species; registered as "grains:massLedger"
+            autoPtr<particleMassLedger> ledger_;
 
-            //- Cumulative removed mass and number [zone][species]
-            List<scalarList> removedMass_;
-            List<labelList> removedNumber_;
+            //- Zone of each grain (work)
+            labelList zoneOf_;
 
 
         // Statistics of the last force evaluation
@@ -316,10 +340,15 @@ private:
         void gather(const labelUList& order);
 
         //- Rebuild the neighbour lists (reorders storage, remaps history)
-        void rebuildNeighbours();
+        //  and the wall candidates (walls placed at fraction of the step)
+        void rebuildNeighbours(const scalar fraction);
 
-        //- Largest displacement since the last build exceeds half the skin
-        bool needRebuild() const;
+        //- Build the wall candidates of every grain
+        void buildWallCandidates(const scalar fraction);
+
+        //- Largest displacement since the last build, in space or relative
+        //  to a moving wall, exceeds half the skin
+        bool needRebuild(const scalar fraction) const;
 
         //- Stable DEM step of the current state
         scalar stableDeltaT() const;
@@ -424,17 +453,20 @@ public:
 
         // Removal accounting
 
-            //- Zone names: "domain" (outside the domain box) first
+            //- Mass books of the cloud (also on Time as "grains:massLedger")
+            inline const particleMassLedger& ledger() const;
+
+            //- Removal slots: the removal zones, then "outOfDomain"
             inline const wordList& removalZoneNames() const;
 
-            //- Index of a removal zone, -1 if none
+            //- Index of a removal slot, -1 if none
             label removalZoneIndex(const word& name) const;
 
-            //- Cumulative mass removed [zone][species]
-            inline const List<scalarList>& removedMass() const;
+            //- Cumulative mass removed [slot][species]
+            List<scalarList> removedMass() const;
 
-            //- Cumulative number removed [zone][species]
-            inline const List<labelList>& removedNumber() const;
+            //- Cumulative number removed [slot][species]
+            List<labelList> removedNumber() const;
 
 
         // Statistics

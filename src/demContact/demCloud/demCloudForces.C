@@ -138,7 +138,25 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
         {
             static thread_local DynamicList<wallContact> wc;
             wc.clear();
-            walls_.findContacts(xi, Ri, wc, fraction);
+
+            // Candidate triangles of the Verlet lists, wall by wall
+            const label cEnd = wallCandStart_[i + 1];
+            for (label k = wallCandStart_[i]; k < cEnd; )
+            {
+                const label walli = wallCandWall_[k];
+                label kEnd = k + 1;
+                while (kEnd < cEnd && wallCandWall_[kEnd] == walli)
+                {
+                    ++kEnd;
+                }
+                walls_[walli].findContacts
+                (
+                    xi, Ri, walli,
+                    SubList<label>(wallCandFace_, kEnd - k, k),
+                    wc, fraction
+                );
+                k = kEnd;
+            }
 
             const label base = i*nWallSlots;
             FixedList<label, nWallSlots> newWall(-1);

@@ -147,21 +147,14 @@ inline const Foam::wallList& Foam::demCloud::walls() const
     return walls_;
 }
 
+inline const Foam::particleMassLedger& Foam::demCloud::ledger() const
+{
+    return *ledger_;
+}
+
 inline const Foam::wordList& Foam::demCloud::removalZoneNames() const
 {
-    return zoneNames_;
-}
-
-inline const Foam::List<Foam::scalarList>&
-Foam::demCloud::removedMass() const
-{
-    return removedMass_;
-}
-
-inline const Foam::List<Foam::labelList>&
-Foam::demCloud::removedNumber() const
-{
-    return removedNumber_;
+    return ledger_->slots();
 }
 
 inline Foam::label Foam::demCloud::nPairContacts() const

@@ -207,7 +207,7 @@ void Foam::demCloud::readState()
             << time_.timeName()/"grains" << endl;
     }
 
-    // Cloud state: ids, removed mass, injectors
+    // Cloud state: ids, injectors (the mass books are the ledger's)
     IOobject stateIO
     (
         "cloudProperties",
@@ -222,36 +222,6 @@ void Foam::demCloud::readState()
     {
         const IOdictionary state(stateIO);
         nextId_ = max(nextId_, state.lookupOrDefault<label>("nextId", 0));
-
-        const dictionary* remPtr = state.findDict("removed");
-        if (remPtr)
-        {
-            forAll(zoneNames_, zonei)
-            {
-                const dictionary* zPtr = remPtr->findDict(zoneNames_[zonei]);
-                if (zPtr)
-                {
-                    scalarList m;
-                    labelList num;
-                    if
-                    (
-                        zPtr->readIfPresent("mass", m)
-                     && m.size() == materials_.size()
-                    )
-                    {
-                        removedMass_[zonei] = m;
-                    }
-                    if
-                    (
-                        zPtr->readIfPresent("number", num)
-                     && num.size() == materials_.size()
-                    )
-                    {
-                        removedNumber_[zonei] = num;
-                    }
-                }
-            }
-        }
 
         const dictionary* injPtr = state.findDict("injectors");
         if (injPtr)
@@ -356,17 +326,6 @@ bool Foam::demCloud::writeObject
     {
         IOdictionary state(io("cloudProperties"));
         state.add("nextId", nextId_);
-
-        dictionary removed;
-        forAll(zoneNames_, zonei)
-        {
-            dictionary z;
-            z.add("species", speciesNames_);
-            z.add("mass", removedMass_[zonei]);
-            z.add("number", removedNumber_[zonei]);
-            removed.add(zoneNames_[zonei], z);
-        }
-        state.add("removed", removed);
 
         dictionary inj;
         for (const demInjector& i : injectors_)

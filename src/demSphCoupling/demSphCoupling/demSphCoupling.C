@@ -99,6 +99,19 @@ void Foam::demSphCoupling::write() const
 }
 
 
+template<class Kernel>
+void Foam::demSphCoupling::exchange(const Kernel& kernel)
+{
+    exchange_.compute
+    (
+        kernel, epsMin_, force_,
+        fluid_.positions(), Vf_, fluid_.U(),
+        grains_.positions(), grains_.d(), grains_.U(),
+        fluid_.eps(), fluid_.fInt(), grains_.fExt()
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::demSphCoupling::demSphCoupling
@@ -168,29 +181,18 @@ void Foam::demSphCoupling::update()
     // Concrete (final) kernels: W inlined in the pair loops
     const sphKernel& kernel = fluid_.kernel();
 
-    #define computeExchange(K)                                                 \
-        exchange_.compute                                                      \
-        (                                                                      \
-            K, epsMin_, force_,                                                \
-            fluid_.positions(), Vf_, fluid_.U(),                               \
-            grains_.positions(), grains_.d(), grains_.U(),                     \
-            fluid_.eps(), fluid_.fInt(), grains_.fExt()                        \
-        )
-
     if (isA<sphKernels::cubicSpline>(kernel))
     {
-        computeExchange(refCast<const sphKernels::cubicSpline>(kernel));
+        exchange(refCast<const sphKernels::cubicSpline>(kernel));
     }
     else if (isA<sphKernels::wendlandC2>(kernel))
     {
-        computeExchange(refCast<const sphKernels::wendlandC2>(kernel));
+        exchange(refCast<const sphKernels::wendlandC2>(kernel));
     }
     else
     {
-        computeExchange(kernel);
+        exchange(kernel);
     }
-
-    #undef computeExchange
 
     elapsed_ += wallClock() - start;
     ++nUpdates_;

@@ -166,6 +166,10 @@ class demSphCoupling
         //- Write the grain-side fields to <time>/coupling
         void write() const;
 
+        //- The exchange with a concrete kernel type (W inlined)
+        template<class Kernel>
+        void exchange(const Kernel& kernel);
+
 
 public:
 

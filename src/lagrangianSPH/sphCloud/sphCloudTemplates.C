@@ -28,13 +28,13 @@ Description
     The pair sweeps of sphCloud.
 
     Each particle i gathers over the index ranges of its cell stencil
-    (forAllRanges) in chunks of simdWidth neighbours: the chunk loop has a
-    fixed trip count and no reduction, so it compiles to one vector pass
-    (AVX-512: 8 doubles) with the sums kept per lane until the particle
-    is done; lanes past the end of a range are masked by index, pairs
-    beyond the support and the self pair contribute exact zeros.  The
-    pair-loop arrays are padded by simdWidth so that a chunk may read past
-    the last particle.
+    (forAllRanges): storage is in cell order, so every range is
+    unit-stride and its loop is an OpenMP simd reduction (AVX-512 with
+    -march=native), branch-free: pairs beyond the support and the self
+    pair contribute exact zeros.  The sums of the ranges are added in a
+    fixed order, so the result does not depend on the thread count.
+    (A version with fixed 8-lane chunks and per-lane sums, which would
+    save the per-range horizontal sums, was not vectorised by gcc 12.)
 
 \*---------------------------------------------------------------------------*/
 

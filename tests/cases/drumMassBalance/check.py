@@ -121,7 +121,8 @@ check(np.all(np.abs(fedSolid - due) <= 2*grain + 0.02*due),
       "grains fed follow the solid feed rate (final %.4g g, due %.4g g)"
       % (fedSolid[-1], due[-1]))
 vPet, vPp = m["PET_fed"][-1]/1350, m["PP_fed"][-1]/950
-check(vPet > 0 and abs(vPet - vPp) <= 0.1*max(vPet, vPp),
+vGrain = math.pi/6*0.4**3                     # largest grain, cm3
+check(vPet > 0 and abs(vPet - vPp) <= vGrain + 0.05*max(vPet, vPp),
       "PET and PP fed in equal volumes (%.4g and %.4g cm3)" % (vPet, vPp))
 
 # Restart: the same rows after 0.3 s

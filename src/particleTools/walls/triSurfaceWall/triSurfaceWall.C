@@ -367,6 +367,36 @@ void Foam::triSurfaceWall::move()
 }
 
 
+Foam::point Foam::triSurfaceWall::bodyPoint
+(
+    const point& p,
+    const scalar fraction
+) const
+{
+    if (!motionPtr_.valid())
+    {
+        return p;
+    }
+    const scalar mu = 1 - fraction;
+    return T_.invTransformPoint(mag(mu) > SMALL ? screwMove(p, mu) : p);
+}
+
+
+void Foam::triSurfaceWall::candidateFaces
+(
+    const point& pb,
+    const scalar radius,
+    DynamicList<label>& faces
+) const
+{
+    if (!active_ || !(radius > 0))
+    {
+        return;
+    }
+    faces.append(tree_->findSphere(pb, sqr(radius)));
+}
+
+
 Foam::label Foam::triSurfaceWall::findContacts
 (
     const point& p,
@@ -381,24 +411,35 @@ Foam::label Foam::triSurfaceWall::findContacts
         return 0;
     }
 
+    // Triangles whose bounding boxes meet the sphere, each once
+    const point pb(bodyPoint(p, fraction));
+    const labelList candidates(tree_->findSphere(pb, sqr(radius)));
+
+    return findContacts(p, radius, wallIndex, candidates, out, fraction);
+}
+
+
+Foam::label Foam::triSurfaceWall::findContacts
+(
+    const point& p,
+    const scalar radius,
+    const label wallIndex,
+    const labelUList& candidates,
+    DynamicList<wallContact>& out,
+    const scalar fraction
+) const
+{
+    if (!active_ || !(radius > 0) || candidates.empty())
+    {
+        return 0;
+    }
+
     const bool moving = motionPtr_.valid();
     const scalar mu = 1 - fraction;
     const bool subStep = moving && mag(mu) > SMALL;
 
     // Query point in the body frame
-    const point pb
-    (
-        moving
-      ? T_.invTransformPoint(subStep ? screwMove(p, mu) : p)
-      : p
-    );
-
-    // Triangles whose bounding boxes meet the sphere, each once
-    const labelList candidates(tree_->findSphere(pb, sqr(radius)));
-    if (candidates.empty())
-    {
-        return 0;
-    }
+    const point pb(bodyPoint(p, fraction));
     const label nCand = candidates.size();
 
     // Per-thread work space, reused between calls

@@ -283,6 +283,31 @@ public:
                 const scalar fraction = 1
             ) const;
 
+            //- As above, testing only the given triangles: they must hold
+            //  every triangle within the radius (candidateFaces() of a
+            //  larger radius at a nearby body-frame point, Verlet-style)
+            label findContacts
+            (
+                const point& p,
+                const scalar radius,
+                const label wallIndex,
+                const labelUList& candidates,
+                DynamicList<wallContact>& out,
+                const scalar fraction = 1
+            ) const;
+
+            //- The point p in the body frame (fraction as findContacts)
+            point bodyPoint(const point& p, const scalar fraction = 1) const;
+
+            //- Append the triangles within radius of the body-frame point
+            //  pb (none if inactive)
+            void candidateFaces
+            (
+                const point& pb,
+                const scalar radius,
+                DynamicList<label>& faces
+            ) const;
+
 
         // Write
 
