@@ -220,17 +220,32 @@ TEST(removal, countedByZoneAndSpecies)
     wallList walls(runTime());
     demCloud grains(runTime(), walls);
     ASSERT_EQ(grains.removalZoneNames().size(), 2);
-    EXPECT_EQ(grains.removalZoneIndex("sink"), 1);
+    EXPECT_EQ(grains.removalZoneIndex("sink"), 0);
+    EXPECT_EQ(grains.removalZoneIndex("outOfDomain"), 1);
 
     advance(runTime(), walls, grains, 1300);    // t = 0.13: all fell
     EXPECT_EQ(grains.size(), 0);
+    const label PET = grains.speciesIndex("PET");
+    const label PP = grains.speciesIndex("PP");
     const scalar mSink =
-        grains.removedMass()[1][grains.speciesIndex("PET")]
-      + grains.removedMass()[1][grains.speciesIndex("PP")];
+        grains.removedMass()[0][PET] + grains.removedMass()[0][PP];
     const scalar mMax = 1350*constant::mathematical::pi/6*pow3(2.5e-3);
     EXPECT_NEAR(mSink, 0.01*0.02, mMax);
-    EXPECT_EQ(grains.removedNumber()[0][0] + grains.removedNumber()[0][1], 0);
-    EXPECT_GT(grains.removedNumber()[1][grains.speciesIndex("PET")], 0);
+    EXPECT_EQ(grains.removedNumber()[1][PET] + grains.removedNumber()[1][PP], 0);
+    EXPECT_GT(grains.removedNumber()[0][PET], 0);
+
+    // The books balance: fed = removed (none left, none initially)
+    const particleMassLedger& books = grains.ledger();
+    EXPECT_TRUE
+    (
+        runTime().foundObject<particleMassLedger>("grains:massLedger")
+    );
+    for (const label s : {PET, PP})
+    {
+        EXPECT_EQ(books.initial(s).count(), 0);
+        EXPECT_EQ(books.fed(s).count(), books.removedCount(s));
+        EXPECT_NEAR(books.fed(s).mass(), books.removedMass(s), 1e-15);
+    }
 }
 
 
