@@ -630,7 +630,18 @@ void Foam::demCloud::remove()
 {
     const label n = size();
     const particleRemovalZones& zones = *zones_;
-    zones.flag(x_, zoneOf_);
+    if (n >= minParallelSize)
+    {
+        zones.flag(x_, zoneOf_);
+    }
+    else
+    {
+        zoneOf_.setSize(n);
+        for (label i = 0; i < n; ++i)
+        {
+            zoneOf_[i] = zones.zoneOf(x_[i]);
+        }
+    }
 
     DynamicList<label> keep(n);
     for (label i = 0; i < n; ++i)
