@@ -267,6 +267,8 @@ Foam::label Foam::demCloud::append
     F_.append(Zero);
     T_.append(Zero);
     fExt_.append(Zero);
+    Uh_.append(U);
+    omegah_.append(omega);
     Upred_.append(U);
     omegaPred_.append(omega);
     for (label s = 0; s < nWallSlots; ++s)
@@ -294,6 +296,8 @@ void Foam::demCloud::gather(const labelUList& order)
     gatherList(F_, order);
     gatherList(T_, order);
     gatherList(fExt_, order);
+    gatherList(Uh_, order);
+    gatherList(omegah_, order);
     gatherList(Upred_, order);
     gatherList(omegaPred_, order);
     gatherList(wallSlotWall_, order, nWallSlots);
@@ -302,41 +306,28 @@ void Foam::demCloud::gather(const labelUList& order)
 }
 
 
-bool Foam::demCloud::needRebuild(const scalar fraction) const
+bool Foam::demCloud::movedTooFar
+(
+    const label i,
+    const scalar fraction
+) const
 {
-    const label n = size();
-    if
-    (
-        x0_.size() != n
-     || nbrStart_.size() != n + 1
-     || wallCandStart_.size() != n + 1
-    )
+    const scalar limitSqr = sqr(0.5*skinFactor_*(cutoff_/(1 + skinFactor_)));
+    if (magSqr(x_[i] - x0_[i]) > limitSqr)
     {
         return true;
     }
 
-    const scalar limitSqr = sqr(0.5*skinFactor_*(cutoff_/(1 + skinFactor_)));
     const label nMoving = movingWalls_.size();
-    bool moved = false;
-
-    #pragma omp parallel for reduction(||:moved) if(n >= minParallelSize)
-    for (label i = 0; i < n; ++i)
+    for (label k = 0; k < nMoving; ++k)
     {
-        if (magSqr(x_[i] - x0_[i]) > limitSqr)
+        const point pb(walls_[movingWalls_[k]].bodyPoint(x_[i], fraction));
+        if (magSqr(pb - xBody0_[i*nMoving + k]) > limitSqr)
         {
-            moved = true;
-        }
-        for (label k = 0; k < nMoving; ++k)
-        {
-            const point pb(walls_[movingWalls_[k]].bodyPoint(x_[i], fraction));
-            if (magSqr(pb - xBody0_[i*nMoving + k]) > limitSqr)
-            {
-                moved = true;
-            }
+            return true;
         }
     }
-
-    return moved;
+    return false;
 }
 
 
@@ -561,43 +552,97 @@ Foam::scalar Foam::demCloud::stableDeltaT() const
 }
 
 
-void Foam::demCloud::step(const scalar dt, const scalar fraction)
+void Foam::demCloud::subCycle(const label nSub, const scalar dt)
 {
     const label n = size();
 
-    // First half kick and drift; predicted end-of-step velocities
-    #pragma omp parallel for schedule(static) if(n >= minParallelSize)
-    for (label i = 0; i < n; ++i)
+    bool listsValid =
+    (
+        x0_.size() == n
+     && nbrStart_.size() == n + 1
+     && wallCandStart_.size() == n + 1
+    );
+    bool moved = rebuild_ || !listsValid;
+    label nPair = 0;
+    label nWall = 0;
+
+    // One region for all the sub-steps: two barriers per step (after the
+    // drift, after the forces), the rebuilds on one thread.  Each grain is
+    // handled by the same thread in both loops (static schedule), so its
+    // second half kick can follow its force directly; the others read the
+    // mid-step and predicted velocities only.
+    #pragma omp parallel if(n >= minParallelSize)
     {
-        const scalar invM = 1/mass_[i];
-        const scalar invI = 10/(mass_[i]*sqr(d_[i]));
-        const vector a((F_[i] + fExt_[i])*invM + g_);
-        const vector alpha(T_[i]*invI);
+        label myPair = 0;
+        label myWall = 0;
 
-        U_[i] += (0.5*dt)*a;
-        omega_[i] += (0.5*dt)*alpha;
-        x_[i] += dt*U_[i];
+        for (label s = 0; s < nSub; ++s)
+        {
+            const scalar fraction = scalar(s + 1)/nSub;
 
-        Upred_[i] = U_[i] + (0.5*dt)*a;
-        omegaPred_[i] = omega_[i] + (0.5*dt)*alpha;
+            // First half kick and drift; predicted end-of-step velocities
+            #pragma omp for schedule(static) reduction(||:moved)
+            for (label i = 0; i < n; ++i)
+            {
+                const scalar invM = 1/mass_[i];
+                const scalar invI = 10/(mass_[i]*sqr(d_[i]));
+                const vector a((F_[i] + fExt_[i])*invM + g_);
+                const vector alpha(T_[i]*invI);
+
+                Uh_[i] = U_[i] + (0.5*dt)*a;
+                omegah_[i] = omega_[i] + (0.5*dt)*alpha;
+                x_[i] += dt*Uh_[i];
+
+                Upred_[i] = Uh_[i] + (0.5*dt)*a;
+                omegaPred_[i] = omegah_[i] + (0.5*dt)*alpha;
+
+                if (listsValid && !moved && movedTooFar(i, fraction))
+                {
+                    moved = true;
+                }
+            }
+
+            const bool doRebuild = moved;
+            #pragma omp barrier
+
+            if (doRebuild)
+            {
+                #pragma omp single
+                {
+                    rebuildNeighbours(fraction);
+                    moved = false;
+                    listsValid = true;
+                }
+            }
+
+            // Forces, then the second half kick
+            const bool last = (s == nSub - 1);
+            #pragma omp for schedule(static)
+            for (label i = 0; i < n; ++i)
+            {
+                label np = 0, nw = 0;
+                particleForce(i, dt, fraction, np, nw);
+                if (last)
+                {
+                    myPair += np;
+                    myWall += nw;
+                }
+
+                const scalar invM = 1/mass_[i];
+                const scalar invI = 10/(mass_[i]*sqr(d_[i]));
+                U_[i] = Uh_[i] + (0.5*dt)*((F_[i] + fExt_[i])*invM + g_);
+                omega_[i] = omegah_[i] + (0.5*dt)*(T_[i]*invI);
+            }
+        }
+
+        #pragma omp atomic
+        nPair += myPair;
+        #pragma omp atomic
+        nWall += myWall;
     }
 
-    if (rebuild_ || needRebuild(fraction))
-    {
-        rebuildNeighbours(fraction);
-    }
-
-    calcForces(dt, fraction);
-
-    // Second half kick
-    #pragma omp parallel for schedule(static) if(n >= minParallelSize)
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar invM = 1/mass_[i];
-        const scalar invI = 10/(mass_[i]*sqr(d_[i]));
-        U_[i] += (0.5*dt)*((F_[i] + fExt_[i])*invM + g_);
-        omega_[i] += (0.5*dt)*(T_[i]*invI);
-    }
+    nPairContacts_ = nPair/2;
+    nWallContacts_ = nWall;
 }
 
 
@@ -926,10 +971,7 @@ void Foam::demCloud::evolve()
 
     if (size() || rebuild_)
     {
-        for (label s = 0; s < nSubCycles_; ++s)
-        {
-            step(dt, scalar(s + 1)/nSubCycles_);
-        }
+        subCycle(nSubCycles_, dt);
     }
     nParticleSteps_ += scalar(size())*nSubCycles_;
 

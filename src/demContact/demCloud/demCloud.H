@@ -195,6 +195,10 @@ private:
             //- External force (coupling)
             DynamicField<vector> fExt_;
 
+            //- Mid-step velocities (work)
+            DynamicField<vector> Uh_;
+            DynamicField<vector> omegah_;
+
             //- Predicted end-of-step velocities (work)
             DynamicField<vector> Upred_;
             DynamicField<vector> omegaPred_;
@@ -346,19 +350,26 @@ private:
         //- Build the wall candidates of every grain
         void buildWallCandidates(const scalar fraction);
 
-        //- Largest displacement since the last build, in space or relative
-        //  to a moving wall, exceeds half the skin
-        bool needRebuild(const scalar fraction) const;
+        //- Has grain i moved more than half the skin since the last build,
+        //  in space or relative to a moving wall?
+        bool movedTooFar(const label i, const scalar fraction) const;
 
         //- Stable DEM step of the current state
         scalar stableDeltaT() const;
 
-        //- Contact forces and torques of all grains; fraction places
-        //  moving walls within the outer step
-        void calcForces(const scalar dt, const scalar fraction);
+        //- Contact force and torque of grain i (F_[i], T_[i]); fraction
+        //  places moving walls within the outer step; counts the contacts
+        void particleForce
+        (
+            const label i,
+            const scalar dt,
+            const scalar fraction,
+            label& nPair,
+            label& nWall
+        );
 
-        //- One velocity-Verlet step
-        void step(const scalar dt, const scalar fraction);
+        //- nSub velocity-Verlet steps of dt, in one OpenMP region
+        void subCycle(const label nSub, const scalar dt);
 
         //- Inject the grains due by now
         void inject();

@@ -37,9 +37,15 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
+void Foam::demCloud::particleForce
+(
+    const label i,
+    const scalar dt,
+    const scalar fraction,
+    label& nPair,
+    label& nWall
+)
 {
-    const label n = size();
     const contactPropertyTable& pairs = *pairs_;
     const normalContactModel& normal = *normal_;
     const dampingModel& damping = *damping_;
@@ -48,12 +54,6 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
     const bool hasRolling = rolling.active();
     const bool hasWalls = walls_.size() > 0;
 
-    label nPair = 0;
-    label nWall = 0;
-
-    #pragma omp parallel for schedule(dynamic, 256) \
-        reduction(+:nPair, nWall) if(n >= minParallelSize)
-    for (label i = 0; i < n; ++i)
     {
         const point& xi = x_[i];
         const scalar Ri = 0.5*d_[i];
@@ -103,8 +103,8 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
             c.dsRel =
                 dt
                *(
-                    (U_[i] - U_[j])
-                  - ((armI*omega_[i] + armJ*omega_[j]) ^ c.normal)
+                    (Uh_[i] - Uh_[j])
+                  - ((armI*omegah_[i] + armJ*omegah_[j]) ^ c.normal)
                 );
 
             c.Rstar = Ri*Rj/sumR;
@@ -200,7 +200,7 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
                 c.normal = w.normal;
                 const vector arm(-w.distance*w.normal);
                 c.vRel = Upred_[i] + (omegaPred_[i] ^ arm) - w.velocity;
-                c.dsRel = dt*(U_[i] + (omega_[i] ^ arm) - w.velocity);
+                c.dsRel = dt*(Uh_[i] + (omegah_[i] ^ arm) - w.velocity);
                 c.Rstar = Ri;
                 c.mstar = mi;
 
@@ -245,9 +245,6 @@ void Foam::demCloud::calcForces(const scalar dt, const scalar fraction)
         F_[i] = Fi;
         T_[i] = Ti;
     }
-
-    nPairContacts_ = nPair/2;
-    nWallContacts_ = nWall;
 }
 
 
