@@ -11,6 +11,9 @@
 #         massFlowRates.png (removal rates per zone and species); prints the
 #         final balance and the PET purity in the SRZ.
 #
+#     drumPostProcess.py -snapshot <time> [case]
+#         water, PET and PP of a time folder, plots/snapshot_<time>.png
+#
 #     drumPostProcess.py -study <dir> [-paper file.csv]
 #         for the cases <dir>/<label> (BS, S1 ... S9): <dir>/purity.csv
 #         (label, purity_percent, the masses it comes from, paper's purity),
@@ -122,6 +125,88 @@ def summary(caseDir):
     s["purity_percent"] = 100*mPet/(mPet + mPp) if mPet + mPp > 0 \
         else float("nan")
     return s
+
+
+# -- Particle fields (for snapshots) --------------------------------------------
+
+def readIOField(fileName, nCmpt, dtype="f8"):
+    """An OpenFOAM List/Field file (ASCII or binary) as an array."""
+    raw = open(fileName, "rb").read()
+    head = raw[:raw.index(b"}") + 1].decode("latin-1")
+    binary = "binary" in head.split("format")[1].split(";")[0]
+    pos = raw.index(b"}") + 1
+    # skip the comment line(s), find the count and the opening parenthesis
+    import re
+    m = re.compile(rb"\n\s*(\d+)\s*\n?\s*\(").search(raw, pos)
+    if m is None:
+        m2 = re.compile(rb"\n\s*(\d+)\s*\{").search(raw, pos)
+        if m2:                                   # uniform list n{value}
+            n = int(m2.group(1))
+            val = raw[m2.end():raw.index(b"}", m2.end())].decode()
+            v = [float(x) for x in val.strip("() ").split()]
+            return np.tile(np.array(v), (n, 1)) if nCmpt > 1 else \
+                np.full(n, v[0])
+        raise RuntimeError("%s: no list found" % fileName)
+    n = int(m.group(1))
+    start = m.end()
+    if binary:
+        a = np.frombuffer(raw, dtype=dtype, count=n*nCmpt, offset=start)
+    else:
+        body = raw[start:raw.index(b")\n", start) if nCmpt == 1 else
+                   raw.rindex(b")")].decode()
+        a = np.array(body.replace("(", " ").replace(")", " ").split(),
+                     dtype=float)[:n*nCmpt]
+    return a.reshape(n, nCmpt) if nCmpt > 1 else a
+
+
+def snapshot(caseDir, timeName, out=None):
+    """Water, PET and PP of one time folder: the cross-section seen from
+    the discharge end and the side view (the paper's snapshots)."""
+    plt = pyplot()
+    if plt is None:
+        return
+    t = os.path.join(caseDir, timeName)
+    xf = readIOField(os.path.join(t, "fluid", "positions"), 3)
+    grains = os.path.join(t, "grains", "positions")
+    if os.path.isfile(grains):
+        xg = readIOField(grains, 3)
+        sp = readIOField(os.path.join(t, "grains", "species"), 1,
+                         dtype="i4").astype(int)
+        rho = readIOField(os.path.join(t, "grains", "rho"), 1)
+    else:
+        xg, sp, rho = np.zeros((0, 3)), np.zeros(0, int), np.zeros(0)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.6))
+    R = np.sqrt(np.max(xf[:, 1]**2 + xf[:, 2]**2)) if len(xf) else 0.2
+    for ax, (i, j) in ((a, (2, 1)), (b, (0, 1))):
+        ax.scatter(xf[:, i], xf[:, j], s=1, c="#9ecae1", alpha=0.4,
+                   lw=0)
+        for mask, c, lab in ((rho > 1000, "tab:red", "PET"),
+                             (rho <= 1000, "tab:blue", "PP")):
+            ax.scatter(xg[mask, i], xg[mask, j], s=3, c=c, lw=0,
+                       label="%s (%d)" % (lab, mask.sum()))
+        ax.set_aspect("equal")
+        ax.grid(alpha=0.3)
+    th = np.linspace(0, 2*np.pi, 200)
+    r0 = 0.2
+    geo = os.path.join(caseDir, "constant", "drumGeometry")
+    if os.path.isfile(geo):
+        for line in open(geo):
+            p = line.split()
+            if len(p) > 1 and p[0] == "radius":
+                r0 = float(p[1].rstrip(";"))
+    a.plot(r0*np.sin(th), r0*np.cos(th), "k", lw=1)
+    a.set_xlabel("z (m)")
+    a.set_ylabel("y (m)")
+    a.set_title("t = %s s, seen from the discharge end" % timeName)
+    a.legend(fontsize=8, loc="lower right", markerscale=3)
+    b.set_xlabel("x (m)")
+    b.set_title("side view (%d fluid particles)" % len(xf))
+    fig.tight_layout()
+    out = out or os.path.join(caseDir, "plots", "snapshot_%s.png" % timeName)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print("drumPostProcess: %s" % out)
 
 
 # -- Plots ----------------------------------------------------------------------
@@ -288,6 +373,10 @@ def study(studyDir, paperFile):
 
 
 def main(argv):
+    if argv and argv[0] == "-snapshot":
+        caseDir = argv[2] if len(argv) > 2 else "."
+        snapshot(caseDir, argv[1])
+        return
     if argv and argv[0] == "-study":
         studyDir = argv[1] if len(argv) > 1 else "study"
         paperFile = None

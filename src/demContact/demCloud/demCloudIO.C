@@ -336,7 +336,10 @@ bool Foam::demCloud::writeObject
         }
         state.add("injectors", inj);
 
-        ok = state.regIOobject::writeObject(fmt, ver, cmp, valid) && ok;
+        // ASCII whatever the case format: its scalarList entries are read
+        // back through a dictionary, which cannot read binary lists
+        ok = state.regIOobject::writeObject(IOstream::ASCII, ver, cmp, valid)
+          && ok;
     }
 
     IOstream::defaultPrecision(oldPrecision);

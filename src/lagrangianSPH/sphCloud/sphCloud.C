@@ -422,18 +422,31 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     label n = 0;
     if (removeOutside)
     {
+        // Particles outside the domain or flagged in a remove zone (zone_
+        // of this step's flag pass) leave, booked by slot
+        const bool zones = zone_.size() == n0;
+        label nOut = 0;
         for (label k = 0; k < n0; ++k)
         {
             const label i = sorted[k];
-            if (domain_.contains(positions_[i]))
+            if (hasDomain_ && !domain_.contains(positions_[i]))
+            {
+                ledger_->recordRemoved(zones_.outOfDomain(), 0, mass_[i]);
+                ++nOut;
+            }
+            else if (zones && zone_[i] >= 0)
+            {
+                ledger_->recordRemoved(zone_[i], 0, mass_[i]);
+            }
+            else
             {
                 order_[n++] = i;
             }
         }
-        if (n < n0)
+        if (nOut)
         {
-            nRemoved_ += n0 - n;
-            Info<< "fluid: removed " << n0 - n
+            nRemoved_ += nOut;
+            Info<< "fluid: removed " << nOut
                 << " particles leaving the domain " << domain_
                 << " (total " << nRemoved_ << ')' << endl;
         }
@@ -899,14 +912,58 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     timings_(),
     baseMemory_(memoryKB("VmRSS")),
     vtk_(runTime, "fluid"),
-    contactBuffers_()
+    contactBuffers_(),
+    zones_(dict_, runTime),
+    feeds_(),
+    ledger_(),
+    zone_(),
+    nextId_(0)
 {
     readParameters();
+
+    // Feeds (after readParameters: dx and gravity)
+    {
+        const dictionary feedDict(dict_.subOrEmptyDict("feed"));
+        for (const entry& e : feedDict)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(feedDict)
+                    << "entry '" << e.keyword() << "' of 'feed' must be a"
+                    << " dictionary" << exit(FatalIOError);
+            }
+            feeds_.append(new latticeFeed(e.dict(), runTime, dx_, g_));
+        }
+    }
 
     const bool restart = readRestart();
     if (!restart)
     {
         createInitialFluid();
+    }
+
+    // Books: a new run (or a restart without books) starts with the
+    // particles present
+    ledger_.reset
+    (
+        new particleMassLedger
+        (
+            runTime, name(), wordList(1, "water"), zones_.slotNames()
+        )
+    );
+    if (!ledger_->restarted())
+    {
+        forAll(mass_, i)
+        {
+            ledger_->recordInitial(0, mass_[i]);
+        }
+    }
+
+    // Ids are given in order of creation: the books count them
+    nextId_ = ledger_->suppliedCount(0);
+    for (const label id : ids_)
+    {
+        nextId_ = max(nextId_, id + 1);
     }
 
     resizeWork();
@@ -1046,8 +1103,76 @@ void Foam::sphCloud::updateRates()
 }
 
 
+void Foam::sphCloud::injectFeed()
+{
+    if (feeds_.empty())
+    {
+        return;
+    }
+
+    const scalar t1 = time_.value();
+    const scalar t0 = t1 - time_.deltaTValue();
+
+    DynamicList<point> newX;
+    DynamicList<vector> newU;
+    forAll(feeds_, fi)
+    {
+        const label nf = feeds_[fi].inject(t0, t1, newX);
+        for (label k = 0; k < nf; ++k)
+        {
+            newU.append(feeds_[fi].U());
+        }
+    }
+
+    const label nNew = newX.size();
+    if (!nNew)
+    {
+        return;
+    }
+
+    const label n0 = size();
+    const label n = n0 + nNew;
+    const scalar m = eos_.rho0()*pow3(dx_);
+
+    ids_.setSize(n);
+    positions_.setSize(n);
+    U_.setSize(n);
+    rho_.setSize(n);
+    p_.setSize(n);
+    mass_.setSize(n);
+    eps_.setSize(n);
+    fInt_.setSize(n);
+    for (label k = 0; k < nNew; ++k)
+    {
+        const label i = n0 + k;
+        ids_[i] = nextId_++;
+        positions_[i] = newX[k];
+        U_[i] = newU[k];
+        rho_[i] = eos_.rho0();
+        eps_[i] = 1;
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+        mass_[i] = m;
+        fInt_[i] = Zero;
+        ledger_->recordFed(0, m);
+    }
+
+    // Rates of the new particles: free fall until their first evaluation
+    resizeWork();
+    for (label i = n0; i < n; ++i)
+    {
+        dUdt_[i] = g_;
+    }
+
+    // Bin them in this step's rebuild
+    maxDisp_ = GREAT;
+    searchListValid_ = false;
+}
+
+
 void Foam::sphCloud::evolve()
 {
+    // New particles take part in this step (and its rebuild)
+    injectFeed();
     const scalar dt = time_.deltaTValue();
     const scalar dtHalf = 0.5*dt;
     const label n0 = size();
@@ -1078,12 +1203,16 @@ void Foam::sphCloud::evolve()
     }
     maxDisp_ += maxStep;
 
+    // Remove zones: flag pass (parallel); the flagged particles leave in
+    // the rebuild below, booked in serial
+    const label nFlagged = zones_.flag(positions_, zone_);
+
     // Neighbour search: rebuild when particles moved beyond the skin or
     // left the domain
     const double t1 = now();
-    if (nOutside || maxDisp_ > skin_)
+    if (nOutside || nFlagged || maxDisp_ > skin_)
     {
-        rebuild(nOutside > 0);
+        rebuild(nOutside > 0 || nFlagged > 0);
     }
     pack(0, false);
     const double t2 = now();

@@ -150,6 +150,10 @@ SourceFiles
 #include "sphKernel.H"
 #include "taitEquationOfState.H"
 #include "monaghanWallForce.H"
+#include "particleRemovalZones.H"
+#include "particleMassLedger.H"
+#include "latticeFeed.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -360,6 +364,24 @@ private:
             mutable List<DynamicList<wallContact>> contactBuffers_;
 
 
+        // Feed and removal
+
+            //- Remove zones (optional 'removeZones' dictionary)
+            particleRemovalZones zones_;
+
+            //- Feeds of fluid particles in chunks (optional 'feed')
+            PtrList<latticeFeed> feeds_;
+
+            //- Mass balance books (initial, fed, removed per zone)
+            autoPtr<particleMassLedger> ledger_;
+
+            //- Zone of each particle after the drift (-1: none)
+            labelList zone_;
+
+            //- Global id of the next particle made
+            label nextId_;
+
+
     // Private Member Functions
 
         //- Read the model parameters
@@ -436,6 +458,9 @@ private:
         //- Undo this step (kick, drifts, density), write the state and
         //  stop
         void failStep(const label bad, const scalar dt);
+
+        //- Append the feed chunks due in this step (before the kick)
+        void injectFeed();
 
         //- Write the restart fields to a time folder
         void writeFields(const word& timeName) const;
@@ -549,6 +574,18 @@ public:
 
             //- Particles removed so far for leaving the domain
             inline label nRemoved() const;
+
+            //- Mass balance books
+            const particleMassLedger& ledger() const
+            {
+                return *ledger_;
+            }
+
+            //- Remove zones
+            const particleRemovalZones& removalZones() const
+            {
+                return zones_;
+            }
 
             //- Time split of evolve()
             inline const timings& timing() const;

@@ -140,14 +140,14 @@ if len(common) == len(tb):
             check(False, "restart: counts column %s differs" % key)
     worst = 0.0
     for key in m:
-        if key == "Time" or key.endswith("_rate") or key.endswith(
-                "imbalance") or key.startswith("purity"):
+        if key == "Time" or key.endswith("imbalance") or key.startswith(
+                "purity"):
             continue
         a, b = m[key][common], mb[key]
         rel = np.max(np.abs(a - b)/np.maximum(np.abs(a), 1e-3))
         worst = max(worst, rel)
-    check(worst <= 1e-9, "restart: cumulative masses continue (worst"
-          " relative difference %.2g)" % worst)
+    check(worst <= 1e-9, "restart: cumulative masses and rates continue"
+          " (worst relative difference %.2g)" % worst)
 
 if failures:
     print("FAIL %d check(s): %s" % (len(failures), failures[0]))

@@ -28,7 +28,8 @@ Description
     Unit tests of the particleMassFlow function object on mass ledgers
     without clouds: the column layout (species filter), cumulative masses
     in g, rates over the moving window, the purity column and the window
-    continued by a new function object on the same state (restart).
+    continued by a new function object from the samples written with a
+    time folder (restart).
 
 \*---------------------------------------------------------------------------*/
 
@@ -253,6 +254,17 @@ TEST(particleMassFlow, windowFollowsChangesAndRestarts)
             books.recordRemoved(0, 0, (k <= 5 ? 0.1e-3 : 0.4e-3));
             fo.write();
         }
+
+        // A write time: the window's samples go with the time folder
+        runTime().writeNow();
+        fo.execute();
+        ASSERT_TRUE
+        (
+            isFile
+            (
+                tc.dir/"0.6"/"uniform"/"functionObjects"/"massFlow.samples"
+            )
+        );
     }
     auto c = readDat(tc.dir/"postProcessing"/"massFlow"/"0"/"massFlow.dat");
     ASSERT_EQ(c["PET_SRZ_rate"].size(), 6u);
@@ -260,8 +272,8 @@ TEST(particleMassFlow, windowFollowsChangesAndRestarts)
     // window 0.3 s at t = 0.6: (0.4 + 0.1 + 0.1) g/0.3 s
     EXPECT_NEAR(c["PET_SRZ_rate"][5], 2, 1e-6);
 
-    // A new function object on the same state continues the window: at
-    // t = 0.7 (another 0.4 g) the rate is (0.4 + 0.4 + 0.1)/0.3
+    // A new function object started at t = 0.6 (a restart) continues the
+    // window: at t = 0.7 (another 0.4 g) the rate is (0.4 + 0.4 + 0.1)/0.3
     {
         functionObjects::particleMassFlow fo
         (

@@ -30,6 +30,9 @@ License
 #include "sphCloud.H"
 #include "demCloud.H"
 #include "addToRunTimeSelectionTable.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 
 #include <limits>
 
@@ -337,12 +340,67 @@ Foam::scalarList Foam::functionObjects::particleMassFlow::rates
     sampleTimes_.append(t);
     sampleValues_.append(values);
 
-    // Kept in the function-object state of the time folders: a restart
-    // continues the same window
-    setProperty("sampleTimes", scalarList(sampleTimes_));
-    setProperty("sampleValues", List<scalarList>(sampleValues_));
-
     return r;
+}
+
+
+Foam::fileName Foam::functionObjects::particleMassFlow::samplesFile
+(
+    const word& timeName
+) const
+{
+    return time_.path()/timeName/"uniform"/"functionObjects"
+        /(name() + ".samples");
+}
+
+
+void Foam::functionObjects::particleMassFlow::writeSamples() const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    // Full precision (the function-object state dictionary is written at
+    // the case's precision): a restart continues the very same window
+    const fileName file(samplesFile(time_.timeName()));
+    mkDir(file.path());
+    OFstream os(file);
+    os.precision(17);
+    IOobject::writeBanner(os);
+    os.writeEntry("sampleTimes", scalarList(sampleTimes_));
+    os.writeEntry("sampleValues", List<scalarList>(sampleValues_));
+    IOobject::writeEndDivider(os);
+}
+
+
+bool Foam::functionObjects::particleMassFlow::readSamples()
+{
+    const fileName file(samplesFile(time_.timeName()));
+    if (!isFile(file))
+    {
+        return false;
+    }
+
+    IFstream is(file);
+    const dictionary dict(is);
+    const scalarList times(dict.get<scalarList>("sampleTimes"));
+    const List<scalarList> values(dict.get<List<scalarList>>("sampleValues"));
+    if (times.size() != values.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "sampleTimes and sampleValues differ in size"
+            << exit(FatalIOError);
+    }
+
+    sampleTimes_.clear();
+    sampleValues_.clear();
+    forAll(times, j)
+    {
+        sampleTimes_.append(times[j]);
+        sampleValues_.append(values[j]);
+    }
+    return true;
 }
 
 
@@ -376,26 +434,8 @@ Foam::functionObjects::particleMassFlow::particleMassFlow
 {
     read(dict);
 
-    // Samples of the rate window from the state of the start time
-    scalarList times;
-    List<scalarList> values;
-    if
-    (
-        getProperty("sampleTimes", times)
-     && getProperty("sampleValues", values)
-     && times.size() == values.size()
-    )
-    {
-        // Only samples up to the start time belong to this history
-        forAll(times, j)
-        {
-            if (times[j] <= time_.value() + 1e-12*max(1, mag(time_.value())))
-            {
-                sampleTimes_.append(times[j]);
-                sampleValues_.append(values[j]);
-            }
-        }
-    }
+    // Samples of the rate window written with the start time
+    readSamples();
 }
 
 
@@ -435,6 +475,10 @@ bool Foam::functionObjects::particleMassFlow::read(const dictionary& dict)
 
 bool Foam::functionObjects::particleMassFlow::execute()
 {
+    if (time_.writeTime() && initialised_ && groupCloud_.size())
+    {
+        writeSamples();
+    }
     return true;
 }
 
@@ -521,6 +565,11 @@ bool Foam::functionObjects::particleMassFlow::write()
 
     os  << endl;
     cs  << endl;
+
+    if (time_.writeTime())
+    {
+        writeSamples();
+    }
 
     return true;
 }

@@ -52,7 +52,8 @@ Description
     Written to postProcessing/<name>/<startTime>/massFlow.dat (masses in
     g, rates in g/s, purity in %) and counts.dat (numbers of particles:
     those balance exactly).  The rate window is restartable: its samples
-    are kept in the function-object state of the time folders.
+    are written at full precision with each time folder
+    (<time>/uniform/functionObjects/<name>.samples).
 
     The clouds are found by name on Time (sphCloud "fluid", demCloud
     "grains"), their books as "<cloud>:massLedger".
@@ -182,6 +183,16 @@ class particleMassFlow
         //  store the sample
         scalarList rates(const scalarList& values);
 
+        //- File of the window's samples in a time folder
+        fileName samplesFile(const word& timeName) const;
+
+        //- Write the samples at full precision to the current time
+        //  folder (at write times, for restarts)
+        void writeSamples() const;
+
+        //- Read the samples of the start time; false if none
+        bool readSamples();
+
 
 public:
 
@@ -215,7 +226,7 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Nothing to do between writes
+        //- Keep the window's samples at write times
         virtual bool execute();
 
         //- Log one row
