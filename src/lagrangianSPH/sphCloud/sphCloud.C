@@ -33,6 +33,7 @@ License
 #include "uniformDimensionedFields.H"
 #include "IFstream.H"
 #include <chrono>
+#include <ctime>
 
 #ifdef _OPENMP
     #include <omp.h>
@@ -54,6 +55,14 @@ double Foam::sphCloud::now()
     (
         std::chrono::steady_clock::now().time_since_epoch()
     ).count();
+}
+
+
+double Foam::sphCloud::cpuNow()
+{
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
 }
 
 
@@ -249,6 +258,14 @@ void Foam::sphCloud::readParameters()
 
     profiling_ = dict.lookupOrDefault<Switch>("profiling", false);
 
+    minParallelSize_ = dict.lookupOrDefault<label>("minParallelSize", 8192);
+    if (minParallelSize_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'minParallelSize' must be >= 0, got "
+            << minParallelSize_ << exit(FatalIOError);
+    }
+
     // Gravity: constant/g, as OpenFOAM solvers read it
     const word gName("g");
     if (time_.foundObject<uniformDimensionedVectorField>(gName))
@@ -387,10 +404,8 @@ void Foam::sphCloud::resizePairData(const label n)
     sux_.setSize(np);
     suy_.setSize(np);
     suz_.setSize(np);
-    srho_.setSize(np);
     sInvRho_.setSize(np);
     sP_.setSize(np);
-    sm_.setSize(np);
     if (deltaSPH_ > 0)
     {
         sRhoI_.setSize(np);
@@ -401,9 +416,8 @@ void Foam::sphCloud::resizePairData(const label n)
     {
         sx_[i] = sy_[i] = sz_[i] = GREAT;
         sux_[i] = suy_[i] = suz_[i] = 0;
-        srho_[i] = sInvRho_[i] = 1;
+        sInvRho_[i] = 1;
         sP_[i] = 0;
-        sm_[i] = 0;
         if (deltaSPH_ > 0)
         {
             sRhoI_[i] = 1;
@@ -523,12 +537,96 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
 }
 
 
+Foam::label Foam::sphCloud::pairThreads() const
+{
+    label nT = 1;
+    #ifdef _OPENMP
+    if (size() >= minParallelSize_)
+    {
+        nT = omp_get_max_threads();
+    }
+    #endif
+    return max(label(1), min(nT, size()));
+}
+
+
+Foam::label Foam::sphCloud::setupPairWindows
+(
+    const scalar R,
+    const label nComp
+)
+{
+    const label n = size();
+    const label nT = pairThreads();
+
+    pairBegin_.setSize(nT + 1);
+    pairWindowEnd_.setSize(nT);
+    if (pairAcc_.size() < nT*maxPairComponents)
+    {
+        pairAcc_.setSize(nT*maxPairComponents);
+    }
+    for (label t = 0; t <= nT; ++t)
+    {
+        pairBegin_[t] = label((int64_t(n)*t)/nT);
+    }
+
+    // The pairs of thread t reach at most the cell of its last particle
+    // plus m cells in each direction (storage is in cell order, x fastest;
+    // binned positions are within maxDisp_ of the current ones)
+    const labelVector& nc = grid_.nCells();
+    const label nxy = nc.x()*nc.y();
+    const label nCells = nxy*nc.z();
+    const label m = label((R + maxDisp_)/grid_.gridSize()) + 1;
+    const labelList& pointCell = grid_.pointCell();
+    const labelList& cellStart = grid_.cellStart();
+    const bool binned = grid_.nPoints() == n && pointCell.size() >= n;
+
+    for (label t = 0; t < nT; ++t)
+    {
+        const label e = pairBegin_[t + 1];
+        label end = n;
+        if (binned && e > pairBegin_[t])
+        {
+            const label last = pointCell[e - 1] + m*(1 + nc.x() + nxy) + 1;
+            end = max(e, cellStart[min(last, nCells)]);
+        }
+        pairWindowEnd_[t] = end;
+
+        const label len = end - pairBegin_[t];
+        for (label c = 0; c < nComp; ++c)
+        {
+            scalarField& w = pairAcc_[t*maxPairComponents + c];
+            if (w.size() < len)
+            {
+                w.setSize(len);
+            }
+        }
+    }
+
+    #pragma omp parallel num_threads(nT) if(nT > 1)
+    for (label t = threadIndex(); t < nT; t += threadCount())
+    {
+        const label len = pairWindowEnd_[t] - pairBegin_[t];
+        for (label c = 0; c < nComp; ++c)
+        {
+            scalar* __restrict__ w = pairWindow(t, c);
+            for (label k = 0; k < len; ++k)
+            {
+                w[k] = 0;
+            }
+        }
+    }
+
+    return nT;
+}
+
+
 void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
 {
     const label n = size();
     const bool diffusion = deltaSPH_ > 0;
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
     {
         const point& x = positions_[i];
@@ -542,9 +640,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
         suz_[i] = u.z();
 
         const scalar r = rho_[i];
-        srho_[i] = r;
         sInvRho_[i] = 1/r;
-        sm_[i] = mass_[i];
         if (forces)
         {
             sP_[i] = eos_.p(r, eps_[i])/(r*r);
@@ -560,6 +656,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
 void Foam::sphCloud::calcDensityRates()
 {
     const double t0 = now();
+    const double c0 = cpuNow();
     const bool diffusion = deltaSPH_ > 0;
 
     if (isA<sphKernels::cubicSpline>(*kernel_))
@@ -582,12 +679,14 @@ void Foam::sphCloud::calcDensityRates()
     }
 
     timings_.forces += now() - t0;
+    timings_.cpuForces += cpuNow() - c0;
 }
 
 
 void Foam::sphCloud::calcForces()
 {
     const double t0 = now();
+    const double c0 = cpuNow();
 
     if (isA<sphKernels::cubicSpline>(*kernel_))
     {
@@ -603,6 +702,7 @@ void Foam::sphCloud::calcForces()
     }
 
     const double t1 = now();
+    timings_.cpuForces += cpuNow() - c0;
     addWallForces();
 
     timings_.forces += t1 - t0;
@@ -628,7 +728,7 @@ void Foam::sphCloud::reinitialiseDensity()
     }
 
     const label n = size();
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
     {
         rho_[i] = drhodt_[i];
@@ -679,7 +779,7 @@ void Foam::sphCloud::addWallForces()
         contactBuffers_.setSize(nThreads);
     }
 
-    #pragma omp parallel
+    #pragma omp parallel if(parallel())
     {
         label thread = 0;
         #ifdef _OPENMP
@@ -726,7 +826,7 @@ Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
     label badState = labelMax;
     label badNew = labelMax;
 
-    #pragma omp parallel for schedule(static) \
+    #pragma omp parallel for schedule(static) if(parallel()) \
         reduction(min:badState) reduction(min:badNew)
     for (label i = 0; i < n; ++i)
     {
@@ -769,7 +869,7 @@ void Foam::sphCloud::checkStart() const
     const scalar rho0 = eos_.rho0();
     label bad = labelMax;
 
-    #pragma omp parallel for schedule(static) reduction(min:bad)
+    #pragma omp parallel for schedule(static) if(parallel()) reduction(min:bad)
     for (label i = 0; i < n; ++i)
     {
         const scalar ratio = rho_[i]/(eps_[i]*rho0);
@@ -901,6 +1001,10 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     domain_(),
     hasDomain_(false),
     profiling_(false),
+    pairBegin_(),
+    pairWindowEnd_(),
+    pairAcc_(),
+    minParallelSize_(8192),
     grid_(1),
     gridOrigin_(Zero),
     maxDisp_(0),
@@ -1036,7 +1140,7 @@ Foam::scalar Foam::sphCloud::meanNeighbours() const
     const scalar s2 = sqr(support);
     label total = 0;
 
-    #pragma omp parallel for schedule(static) reduction(+:total)
+    #pragma omp parallel for schedule(static) if(parallel()) reduction(+:total)
     for (label i = 0; i < n; ++i)
     {
         const point& pi = positions_[i];
@@ -1069,7 +1173,7 @@ Foam::scalar Foam::sphCloud::maxDeltaT() const
     scalar u2Max = 0;
     scalar a2Max = 0;
 
-    #pragma omp parallel for schedule(static) reduction(max:u2Max, a2Max)
+    #pragma omp parallel for schedule(static) if(parallel()) reduction(max:u2Max, a2Max)
     for (label i = 0; i < n; ++i)
     {
         u2Max = max(u2Max, magSqr(U_[i]));
@@ -1180,12 +1284,13 @@ void Foam::sphCloud::evolve()
 
     // Half kick and half drift
     const double t0 = now();
+    const double c0 = cpuNow();
     checkStart();
     const scalar wallDisp = wallDisplacement();
     scalar maxStep = 0;
     label nOutside = 0;
 
-    #pragma omp parallel for schedule(static) \
+    #pragma omp parallel for schedule(static) if(parallel()) \
         reduction(max:maxStep) reduction(+:nOutside)
     for (label i = 0; i < n0; ++i)
     {
@@ -1225,7 +1330,7 @@ void Foam::sphCloud::evolve()
     const label n = size();
     maxStep = 0;
 
-    #pragma omp parallel for schedule(static) reduction(max:maxStep)
+    #pragma omp parallel for schedule(static) if(parallel()) reduction(max:maxStep)
     for (label i = 0; i < n; ++i)
     {
         rho_[i] += dt*drhodt_[i];
@@ -1262,7 +1367,7 @@ void Foam::sphCloud::evolve()
     const scalar damp =
         time_.value() <= dampingEnd_ ? 1/(1 + dt/dampingTimeScale_) : 1;
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
     {
         U_[i] = damp*(U_[i] + dtHalf*dUdtNew_[i]);
@@ -1281,6 +1386,7 @@ void Foam::sphCloud::evolve()
     }
     const double t8 = now();
 
+    timings_.cpu += cpuNow() - c0;
     timings_.integration += (t1 - t0) + (t4 - t3) + (t7 - t6);
     timings_.search += (t2 - t1) + (t5 - t4) + (t8 - t7);
     ++timings_.nSteps;

@@ -105,6 +105,7 @@ Usage
     damping         { endTime 0.3; timeScale 0.02; } // optional settling
     densityReinitialisation { interval 20; }      // optional Shepard filter
     profiling       false;          // optional: time split at write times
+    minParallelSize 8192;           // optional: smaller clouds on 1 thread
 
     initialFluid
     {
@@ -155,6 +156,10 @@ SourceFiles
 #include "latticeFeed.H"
 #include "PtrList.H"
 
+#ifdef _OPENMP
+    #include <omp.h>
+#endif
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -173,6 +178,9 @@ public:
     //- Lanes of the pair-loop chunks (8 doubles: one AVX-512 register)
     static constexpr label simdWidth = 8;
 
+    //- Most accumulators of a pair loop
+    static constexpr label maxPairComponents = 5;
+
     //- Wall-clock time split of evolve(), seconds
     struct timings
     {
@@ -184,6 +192,8 @@ public:
         label nSteps = 0;           //- steps advanced
         scalar particleSteps = 0;   //- sum over steps of the particle count
         label nRebuilds = 0;        //- neighbour-search rebuilds
+        scalar cpu = 0;             //- process CPU seconds of evolve()
+        scalar cpuForces = 0;       //- process CPU seconds of pair loops
 
         scalar total() const
         {
@@ -313,13 +323,32 @@ private:
 
             scalarField sx_, sy_, sz_;
             scalarField sux_, suy_, suz_;
-            scalarField srho_, sInvRho_, sP_, sm_;
+            scalarField sInvRho_, sP_;
 
             //- Intrinsic density rhoBar/eps (density diffusion only)
             scalarField sRhoI_;
 
             //- Work list for reordering
             labelList order_;
+
+
+        // Symmetric pair loops: each pair is evaluated once and both
+        // sides are updated; every thread adds into its own window of
+        // accumulators, [pairBegin_[t], pairWindowEnd_[t]), and the
+        // windows are summed in thread order
+
+            //- First particle of each thread (size nThreads + 1)
+            labelList pairBegin_;
+
+            //- End of each thread's window (the last index its pairs reach)
+            labelList pairWindowEnd_;
+
+            //- Windows, [thread*maxPairComponents + component]
+            List<scalarField> pairAcc_;
+
+            //- Clouds smaller than this run the loops on one thread
+            //  (OpenMP barriers cost more than they save)
+            label minParallelSize_;
 
 
         // Neighbour search
@@ -403,6 +432,32 @@ private:
         //  reorder storage into cell order and rebuild the grid
         void rebuild(const bool removeOutside);
 
+        //- Whether the particle loops run in parallel (minParallelSize_)
+        bool parallel() const
+        {
+            return size() >= minParallelSize_;
+        }
+
+        //- Threads for the pair loops: one below minParallelSize_
+        label pairThreads() const;
+
+        //- Partition the particles over the threads for a pair loop of
+        //  search radius R and zero nComp accumulators of each window;
+        //  returns the number of threads
+        label setupPairWindows(const scalar R, const label nComp);
+
+        //- Component c of thread t's window, indexed by particle minus
+        //  pairBegin_[t]
+        inline scalar* pairWindow(const label t, const label c);
+
+        //- Sum over the nT windows of component c at particle i
+        inline scalar pairSum(const label nT, const label c, const label i)
+            const;
+
+        //- OpenMP thread number and team size (0 and 1 without OpenMP)
+        static inline label threadIndex();
+        static inline label threadCount();
+
         //- Call f(begin, end) for each index range of grid cells that may
         //  hold a particle within R of p (binned positions are at most
         //  maxDisp_ from the current ones; R includes it)
@@ -473,6 +528,10 @@ private:
 
         //- Wall-clock seconds (steady clock)
         static double now();
+
+        //- CPU seconds of the process, all threads (for timings on a
+        //  shared machine)
+        static double cpuNow();
 
 
 public:

@@ -91,6 +91,51 @@ inline void Foam::sphCloud::forAllRanges
 }
 
 
+inline Foam::scalar* Foam::sphCloud::pairWindow(const label t, const label c)
+{
+    return pairAcc_[t*maxPairComponents + c].data();
+}
+
+
+inline Foam::scalar Foam::sphCloud::pairSum
+(
+    const label nT,
+    const label c,
+    const label i
+) const
+{
+    scalar sum = 0;
+    for (label t = 0; t < nT && pairBegin_[t] <= i; ++t)
+    {
+        if (i < pairWindowEnd_[t])
+        {
+            sum += pairAcc_[t*maxPairComponents + c][i - pairBegin_[t]];
+        }
+    }
+    return sum;
+}
+
+
+inline Foam::label Foam::sphCloud::threadIndex()
+{
+    #ifdef _OPENMP
+    return omp_get_thread_num();
+    #else
+    return 0;
+    #endif
+}
+
+
+inline Foam::label Foam::sphCloud::threadCount()
+{
+    #ifdef _OPENMP
+    return omp_get_num_threads();
+    #else
+    return 1;
+    #endif
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 inline Foam::label Foam::sphCloud::size() const

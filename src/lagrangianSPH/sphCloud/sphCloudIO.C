@@ -268,6 +268,10 @@ void Foam::sphCloud::reportTimings(Ostream& os) const
         << t.particleSteps/max(t.total() - t.output, SMALL)
         << " particle-steps/s (evolve), " << t.nRebuilds << " rebuilds"
         << nl
+        << "    CPU: evolve " << t.cpu << " s, "
+        << t.particleSteps/max(t.cpu, SMALL)
+        << " particle-steps per CPU-second, pair loops " << t.cpuForces
+        << " s (" << 100*t.cpuForces/max(t.cpu, SMALL) << " %)" << nl
         << "    search " << t.search << " s (" << 100*t.search/total
         << " %), forces " << t.forces << " s (" << 100*t.forces/total
         << " %), walls " << t.walls << " s (" << 100*t.walls/total

@@ -39,6 +39,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "sphPairTerms.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -48,7 +49,7 @@ void Foam::sphCloud::permute(List<Type>& f, const label n)
     // Gather through a temporary (rebuilds are rare next to steps)
     List<Type> tmp(n);
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(parallel())
     for (label k = 0; k < n; ++k)
     {
         tmp[k] = f[order_[k]];
@@ -60,6 +61,8 @@ void Foam::sphCloud::permute(List<Type>& f, const label n)
 template<class Kernel, bool DensityDiffusion>
 void Foam::sphCloud::densitySweep(const Kernel& kernel)
 {
+    using namespace sphPairTerms;
+
     const label n = size();
     const scalar R = kernel.support() + maxDisp_;
 
@@ -83,40 +86,58 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar* __restrict__ ux = sux_.cdata();
     const scalar* __restrict__ uy = suy_.cdata();
     const scalar* __restrict__ uz = suz_.cdata();
-    const scalar* __restrict__ rho = srho_.cdata();
+    const scalar* __restrict__ rho = rho_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
-    const scalar* __restrict__ m = sm_.cdata();
+    const scalar* __restrict__ m = mass_.cdata();
     const scalar* __restrict__ rhoI = DensityDiffusion ? sRhoI_.cdata() : rho;
 
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    // Accumulators: continuity, XSPH x y z (, diffusion)
+    const label nComp = DensityDiffusion ? 5 : 4;
+    const label nT = setupPairWindows(R, nComp);
+
+    #pragma omp parallel num_threads(nT) if(nT > 1)
+    for (label t = threadIndex(); t < nT; t += threadCount())
     {
-        const scalar xi = x[i];
-        const scalar yi = y[i];
-        const scalar zi = z[i];
-        const scalar uxi = ux[i];
-        const scalar uyi = uy[i];
-        const scalar uzi = uz[i];
-        const scalar rhoi = rho[i];
-        const scalar rhoIi = rhoI[i];
+        const label off = pairBegin_[t];
+        scalar* __restrict__ aR = pairWindow(t, 0);
+        scalar* __restrict__ aVx = pairWindow(t, 1);
+        scalar* __restrict__ aVy = pairWindow(t, 2);
+        scalar* __restrict__ aVz = pairWindow(t, 3);
+        scalar* __restrict__ aD = DensityDiffusion ? pairWindow(t, 4) : aR;
 
-        scalar sR[simdWidth] = {};
-        scalar sD[simdWidth] = {};
-        scalar sVx[simdWidth] = {};
-        scalar sVy[simdWidth] = {};
-        scalar sVz[simdWidth] = {};
+        for (label i = off; i < pairBegin_[t + 1]; ++i)
+        {
+            const scalar xi = x[i];
+            const scalar yi = y[i];
+            const scalar zi = z[i];
+            const scalar uxi = ux[i];
+            const scalar uyi = uy[i];
+            const scalar uzi = uz[i];
+            const scalar rhoi = rho[i];
+            const scalar rhoIi = rhoI[i];
+            const scalar mi = m[i];
+            const scalar vi = DensityDiffusion ? mi*invRho[i] : 0;
 
-        forAllRanges
-        (
-            point(xi, yi, zi),
-            R,
-            [&](const label b, const label e)
-            {
-                scalar lR = 0, lD = 0, lVx = 0, lVy = 0, lVz = 0;
+            scalar sumR = 0, sumD = 0, vx = 0, vy = 0, vz = 0;
 
-                #pragma omp simd reduction(+:lR, lD, lVx, lVy, lVz)
-                for (label j = b; j < e; ++j)
+            // Each pair once: the partners after i in storage order
+            forAllRanges
+            (
+                point(xi, yi, zi),
+                R,
+                [&](const label b0, const label e)
                 {
+                    const label b = max(b0, i + 1);
+                    if (b >= e)
+                    {
+                        return;
+                    }
+
+                    scalar lR = 0, lD = 0, lVx = 0, lVy = 0, lVz = 0;
+
+                    #pragma omp simd reduction(+:lR, lD, lVx, lVy, lVz)
+                    for (label j = b; j < e; ++j)
+                    {
                         const scalar dx = xi - x[j];
                         const scalar dy = yi - y[j];
                         const scalar dz = zi - z[j];
@@ -130,47 +151,61 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         const scalar uyab = uyi - uy[j];
                         const scalar uzab = uzi - uz[j];
 
-                        // Continuity: m_b u_ab . grad_a W_ab
-                        lR += mj*f*(uxab*dx + uyab*dy + uzab*dz);
+                        const scalar cr =
+                            continuity(f, uxab*dx + uyab*dy + uzab*dz);
+                        lR += mj*cr;
+                        aR[j - off] += mi*cr;
 
-                        // XSPH: m_b/rhoHat_ab (u_b - u_a) W_ab
-                        const scalar xc = 2*mj*w/(rhoi + rho[j]);
-                        lVx -= xc*uxab;
-                        lVy -= xc*uyab;
-                        lVz -= xc*uzab;
+                        const scalar xc = xsph(w, rhoi, rho[j]);
+                        lVx -= mj*xc*uxab;
+                        lVy -= mj*xc*uyab;
+                        lVz -= mj*xc*uzab;
+                        aVx[j - off] += mi*xc*uxab;
+                        aVy[j - off] += mi*xc*uyab;
+                        aVz[j - off] += mi*xc*uzab;
 
                         if (DensityDiffusion)
                         {
-                            // Molteni-Colagrossi: 2 V_b (rho_a - rho_b)
-                            //   (r_ab . grad_a W_ab)/(r_ab^2 + delta^2)
                             const scalar dRho =
                                 rhoIi - rhoI[j]
                               - (hx*dx + hy*dy + hz*dz);
-                            lD += dRho*mj*invRho[j]*f*r2/(r2 + eta2);
+                            const scalar dc = dRho*diffusion(f, r2, eta2);
+                            lD += mj*invRho[j]*dc;
+                            aD[j - off] -= vi*dc;
                         }
+                    }
+
+                    sumR += lR;
+                    sumD += lD;
+                    vx += lVx;
+                    vy += lVy;
+                    vz += lVz;
                 }
+            );
 
-                sR[0] += lR;
-                sD[0] += lD;
-                sVx[0] += lVx;
-                sVy[0] += lVy;
-                sVz[0] += lVz;
+            aR[i - off] += sumR;
+            aVx[i - off] += vx;
+            aVy[i - off] += vy;
+            aVz[i - off] += vz;
+            if (DensityDiffusion)
+            {
+                aD[i - off] += sumD;
             }
-        );
-
-        scalar sumR = 0, sumD = 0, vx = 0, vy = 0, vz = 0;
-        for (label l = 0; l < simdWidth; ++l)
-        {
-            sumR += sR[l];
-            sumD += sD[l];
-            vx += sVx[l];
-            vy += sVy[l];
-            vz += sVz[l];
         }
+    }
 
+    // Sum of the windows in thread order
+    #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar sumR = pairSum(nT, 0, i);
         drhodt_[i] =
-            DensityDiffusion ? sumR + ddCoeff*eps_[i]*sumD : sumR;
-        dxsphNew_[i] = xsphEps*vector(vx, vy, vz);
+            DensityDiffusion
+          ? sumR + ddCoeff*eps_[i]*pairSum(nT, 4, i)
+          : sumR;
+        dxsphNew_[i] =
+            xsphEps
+           *vector(pairSum(nT, 1, i), pairSum(nT, 2, i), pairSum(nT, 3, i));
     }
 }
 
@@ -178,6 +213,8 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 template<class Kernel>
 void Foam::sphCloud::forceSweep(const Kernel& kernel)
 {
+    using namespace sphPairTerms;
+
     const label n = size();
     const scalar R = kernel.support() + maxDisp_;
 
@@ -193,35 +230,50 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     const scalar* __restrict__ uz = suz_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
     const scalar* __restrict__ P = sP_.cdata();
-    const scalar* __restrict__ m = sm_.cdata();
+    const scalar* __restrict__ m = mass_.cdata();
 
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    const label nT = setupPairWindows(R, 3);
+
+    #pragma omp parallel num_threads(nT) if(nT > 1)
+    for (label t = threadIndex(); t < nT; t += threadCount())
     {
-        const scalar xi = x[i];
-        const scalar yi = y[i];
-        const scalar zi = z[i];
-        const scalar uxi = ux[i];
-        const scalar uyi = uy[i];
-        const scalar uzi = uz[i];
-        const scalar invRhoi = invRho[i];
-        const scalar Pi = P[i];
+        const label off = pairBegin_[t];
+        scalar* __restrict__ aX = pairWindow(t, 0);
+        scalar* __restrict__ aY = pairWindow(t, 1);
+        scalar* __restrict__ aZ = pairWindow(t, 2);
 
-        scalar sAx[simdWidth] = {};
-        scalar sAy[simdWidth] = {};
-        scalar sAz[simdWidth] = {};
+        for (label i = off; i < pairBegin_[t + 1]; ++i)
+        {
+            const scalar xi = x[i];
+            const scalar yi = y[i];
+            const scalar zi = z[i];
+            const scalar uxi = ux[i];
+            const scalar uyi = uy[i];
+            const scalar uzi = uz[i];
+            const scalar invRhoi = invRho[i];
+            const scalar Pi = P[i];
+            const scalar mi = m[i];
 
-        forAllRanges
-        (
-            point(xi, yi, zi),
-            R,
-            [&](const label b, const label e)
-            {
-                scalar lAx = 0, lAy = 0, lAz = 0;
+            scalar ax = 0, ay = 0, az = 0;
 
-                #pragma omp simd reduction(+:lAx, lAy, lAz)
-                for (label j = b; j < e; ++j)
+            // Each pair once: the partners after i in storage order
+            forAllRanges
+            (
+                point(xi, yi, zi),
+                R,
+                [&](const label b0, const label e)
                 {
+                    const label b = max(b0, i + 1);
+                    if (b >= e)
+                    {
+                        return;
+                    }
+
+                    scalar lAx = 0, lAy = 0, lAz = 0;
+
+                    #pragma omp simd reduction(+:lAx, lAy, lAz)
+                    for (label j = b; j < e; ++j)
+                    {
                         const scalar dx = xi - x[j];
                         const scalar dy = yi - y[j];
                         const scalar dz = zi - z[j];
@@ -230,36 +282,42 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                         scalar w, f;
                         kernel.evaluate(r2, w, f);
 
-                        const scalar mj = m[j];
-
-                        // Pressure: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W
-                        const scalar pc = -mj*(Pi + P[j])*f;
-
-                        // Morris: m_b nu (1/rho_a + 1/rho_b)
-                        //         (r_ab . grad_a W_ab)/(r_ab^2 + delta^2) u_ab
+                        const scalar pc = pressure(f, Pi, P[j]);
                         const scalar vc =
-                            mj*nu*(invRhoi + invRho[j])*f*r2/(r2 + eta2);
+                            viscous(f, r2, nu, invRhoi, invRho[j], eta2);
 
-                        lAx += pc*dx + vc*(uxi - ux[j]);
-                        lAy += pc*dy + vc*(uyi - uy[j]);
-                        lAz += pc*dz + vc*(uzi - uz[j]);
+                        const scalar gx = pc*dx + vc*(uxi - ux[j]);
+                        const scalar gy = pc*dy + vc*(uyi - uy[j]);
+                        const scalar gz = pc*dz + vc*(uzi - uz[j]);
+
+                        const scalar mj = m[j];
+                        lAx += mj*gx;
+                        lAy += mj*gy;
+                        lAz += mj*gz;
+                        aX[j - off] -= mi*gx;
+                        aY[j - off] -= mi*gy;
+                        aZ[j - off] -= mi*gz;
+                    }
+
+                    ax += lAx;
+                    ay += lAy;
+                    az += lAz;
                 }
+            );
 
-                sAx[0] += lAx;
-                sAy[0] += lAy;
-                sAz[0] += lAz;
-            }
-        );
-
-        scalar ax = 0, ay = 0, az = 0;
-        for (label l = 0; l < simdWidth; ++l)
-        {
-            ax += sAx[l];
-            ay += sAy[l];
-            az += sAz[l];
+            aX[i - off] += ax;
+            aY[i - off] += ay;
+            aZ[i - off] += az;
         }
+    }
 
-        dUdtNew_[i] = vector(ax, ay, az) + g + fInt_[i]/mass_[i];
+    // Sum of the windows in thread order
+    #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
+    for (label i = 0; i < n; ++i)
+    {
+        dUdtNew_[i] =
+            vector(pairSum(nT, 0, i), pairSum(nT, 1, i), pairSum(nT, 2, i))
+          + g + fInt_[i]/mass_[i];
     }
 }
 
@@ -274,9 +332,9 @@ void Foam::sphCloud::shepardSweep(const Kernel& kernel)
     const scalar* __restrict__ y = sy_.cdata();
     const scalar* __restrict__ z = sz_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
-    const scalar* __restrict__ m = sm_.cdata();
+    const scalar* __restrict__ m = mass_.cdata();
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
     {
         const scalar xi = x[i];

@@ -72,10 +72,12 @@ fileName damBreakCase(const label writeInterval, const std::string& from)
     (
         sphTest::makeCase
         (
+            // minParallelSize 0: the pair loops of this small cloud run
+            // on all threads (threadCountIndependent)
             sphTest::fluidDict
             (
                 "cubicSpline",
-                "wallForce { D 5; }",
+                "wallForce { D 5; } minParallelSize 0;",
                 "min (0 0 0); max (0.05 0.04 0.1);"
             ),
             vector(0, 0, -9.81),
@@ -204,7 +206,6 @@ TEST(sphCloud, threadCountIndependent)
     const int nThreads0 = omp_get_max_threads();
     List<vectorField> X(2), U(2);
     List<scalarField> R(2);
-    List<labelList> I(2);
 
     for (int t = 0; t < 2; ++t)
     {
@@ -220,19 +221,33 @@ TEST(sphCloud, threadCountIndependent)
         {
             sphTest::step(*runTime, *walls, fluid);
         }
-        X[t] = fluid.positions();
-        U[t] = fluid.U();
-        R[t] = fluid.rho();
-        I[t] = fluid.ids();
+
+        // By global id (storage order follows the positions' binning)
+        const labelList& ids = fluid.ids();
+        X[t].setSize(ids.size());
+        U[t].setSize(ids.size());
+        R[t].setSize(ids.size());
+        forAll(ids, i)
+        {
+            ASSERT_TRUE(ids[i] >= 0 && ids[i] < ids.size());
+            X[t][ids[i]] = fluid.positions()[i];
+            U[t][ids[i]] = fluid.U()[i];
+            R[t][ids[i]] = fluid.rho()[i];
+        }
     }
     omp_set_num_threads(nThreads0);
 
-    // Gather loops: identical, not merely close
-    EXPECT_EQ(I[0], I[1]);
-    EXPECT_EQ(max(mag(X[0] - X[1])), 0);
-    EXPECT_EQ(max(mag(U[0] - U[1])), 0);
-    EXPECT_EQ(max(mag(R[0] - R[1])), 0);
-    EXPECT_GT(max(mag(U[0])), 0.01);     // it did move
+    // The symmetric pair loops add the contributions of the pairs that
+    // straddle two threads' particles in another order (each thread sums
+    // into its own window, the windows are added in thread order): the
+    // runs agree to round-off, amplified a little by 60 steps, not bit
+    // for bit.  Each run is deterministic for its thread count.
+    ASSERT_EQ(X[0].size(), X[1].size());
+    const scalar uScale = max(mag(U[0]));
+    EXPECT_GT(uScale, 0.01);     // it did move
+    EXPECT_LT(max(mag(X[0] - X[1])), 1e-12);     // m, box of 0.2 m
+    EXPECT_LT(max(mag(U[0] - U[1])), 1e-10*uScale);
+    EXPECT_LT(max(mag(R[0] - R[1])), 1e-10*max(R[0]));
 #else
     GTEST_SKIP() << "built without OpenMP";
 #endif
