@@ -384,13 +384,11 @@ void Foam::sphCloud::resizeWork()
     dUdt_.setSize(n, Zero);
     drhodt_.setSize(n, Zero);
     dxsph_.setSize(n, Zero);
-    dUdtNew_.setSize(n);
     dxsphNew_.setSize(n, Zero);
     wallClear_.setSize(n);
     wallClear_ = 0;
 
     resizePairData(n);
-    order_.setSize(n);
 }
 
 
@@ -429,6 +427,9 @@ void Foam::sphCloud::resizePairData(const label n)
 void Foam::sphCloud::rebuild(const bool removeOutside)
 {
     const label n0 = size();
+
+    // New order of the particles (rebuilds are rare next to steps)
+    order_.setSize(n0);
 
     grid_.build(positions_);
     const labelList& sorted = grid_.sortedIndices();
@@ -491,10 +492,8 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     if (n < n0)
     {
         // The work arrays follow the particle count
-        dUdtNew_.setSize(n);
         dxsphNew_.setSize(n);
         resizePairData(n);
-        order_.setSize(n);
     }
 
     // Storage is now in cell order: the grid of the reordered points has
@@ -532,6 +531,7 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
         }
     }
 
+    order_.clear();
     maxDisp_ = 0;
     ++timings_.nRebuilds;
 }
@@ -808,7 +808,9 @@ void Foam::sphCloud::addWallForces()
                 f += wallForce_.f(c.distance)*c.normal;
             }
             wallClear_[i] = dMin;
-            dUdtNew_[i] += f;
+            sux_[i] += f.x();
+            suy_[i] += f.y();
+            suz_[i] += f.z();
         }
     }
 }
@@ -844,7 +846,8 @@ Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
         (
             !std::isfinite
             (
-                magSqr(U_[i] + dtHalf*dUdtNew_[i]) + magSqr(dxsphNew_[i])
+                magSqr(U_[i] + dtHalf*newAcceleration(i))
+              + magSqr(dxsphNew_[i])
             )
          || ratio < rhoRatioMin_
          || ratio > rhoRatioMax_
@@ -912,7 +915,7 @@ void Foam::sphCloud::failStep(const label bad, const scalar dt)
 {
     const scalar dtHalf = 0.5*dt;
     const scalar rhoNew = rho_[bad];
-    const vector UNew(U_[bad] + dtHalf*dUdtNew_[bad]);
+    const vector UNew(U_[bad] + dtHalf*newAcceleration(bad));
     const point xNew(positions_[bad]);
 
     // Undo the drifts, the density update and the first kick: the state
@@ -1202,7 +1205,10 @@ void Foam::sphCloud::updateRates()
     dxsph_.swap(dxsphNew_);
     pack(0, true);
     calcForces();
-    dUdt_.swap(dUdtNew_);
+    forAll(dUdt_, i)
+    {
+        dUdt_[i] = newAcceleration(i);
+    }
     searchListValid_ = false;
 }
 
@@ -1370,11 +1376,11 @@ void Foam::sphCloud::evolve()
     #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
     {
-        U_[i] = damp*(U_[i] + dtHalf*dUdtNew_[i]);
+        dUdt_[i] = newAcceleration(i);
+        U_[i] = damp*(U_[i] + dtHalf*dUdt_[i]);
         p_[i] = eos_.p(rho_[i], eps_[i]);
     }
 
-    dUdt_.swap(dUdtNew_);
     dxsph_.swap(dxsphNew_);
     const double t7 = now();
 

@@ -310,8 +310,9 @@ private:
             scalarField drhodt_;
             vectorField dxsph_;
 
-            //- Rates being evaluated (swapped with the above)
-            vectorField dUdtNew_;
+            //- XSPH correction being evaluated (swapped with the above);
+            //  the acceleration being evaluated is kept in the velocity
+            //  arrays of the pair loop (newAcceleration)
             vectorField dxsphNew_;
 
             //- Lower bound of the distance to the nearest wall (a cache
@@ -328,7 +329,7 @@ private:
             //- Intrinsic density rhoBar/eps (density diffusion only)
             scalarField sRhoI_;
 
-            //- Work list for reordering
+            //- Work list for reordering (during rebuilds only)
             labelList order_;
 
 
@@ -432,6 +433,13 @@ private:
         //  reorder storage into cell order and rebuild the grid
         void rebuild(const bool removeOutside);
 
+        //- Acceleration of the last force sweep (before the kick that
+        //  stores it in dUdt_)
+        vector newAcceleration(const label i) const
+        {
+            return vector(sux_[i], suy_[i], suz_[i]);
+        }
+
         //- Whether the particle loops run in parallel (minParallelSize_)
         bool parallel() const
         {
@@ -482,7 +490,8 @@ private:
         template<class Kernel, bool DensityDiffusion>
         void densitySweep(const Kernel& kernel);
 
-        //- Pressure and viscous sweep: dUdtNew_ (with gravity and fInt)
+        //- Pressure and viscous sweep: the new acceleration (with gravity
+        //  and fInt) into sux_, suy_, suz_ (see newAcceleration)
         template<class Kernel>
         void forceSweep(const Kernel& kernel);
 
@@ -497,7 +506,7 @@ private:
         void calcDensityRates();
         void calcForces();
 
-        //- Add the Monaghan wall forces to dUdtNew_
+        //- Add the Monaghan wall forces to the new acceleration
         void addWallForces();
 
         //- Bound on the displacement of the moving walls in this step

@@ -311,13 +311,15 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
         }
     }
 
-    // Sum of the windows in thread order
+    // Sum of the windows in thread order, into the velocity arrays of the
+    // loop (no longer needed: see newAcceleration)
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
     for (label i = 0; i < n; ++i)
     {
-        dUdtNew_[i] =
-            vector(pairSum(nT, 0, i), pairSum(nT, 1, i), pairSum(nT, 2, i))
-          + g + fInt_[i]/mass_[i];
+        const vector a(fInt_[i]/mass_[i]);
+        sux_[i] = pairSum(nT, 0, i) + g.x() + a.x();
+        suy_[i] = pairSum(nT, 1, i) + g.y() + a.y();
+        suz_[i] = pairSum(nT, 2, i) + g.z() + a.z();
     }
 }
 
