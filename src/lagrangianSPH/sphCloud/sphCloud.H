@@ -468,14 +468,21 @@ private:
 
         //- Call f(begin, end) for each index range of grid cells that may
         //  hold a particle within R of p (binned positions are at most
-        //  maxDisp_ from the current ones; R includes it)
+        //  maxDisp_ from the current ones; R includes it), skipping the
+        //  rows of cells (j, k) before firstRow = j + ny k
         template<class RangeFunction>
         inline void forAllRanges
         (
             const point& p,
             const scalar R,
-            RangeFunction&& f
+            RangeFunction&& f,
+            const label firstRow = 0
         ) const;
+
+        //- First row of cells that can hold a partner after particle i
+        //  in storage order: the row of its binned cell (storage is in
+        //  cell order); 0 if the grid does not match the particles
+        inline label firstPartnerRow(const label i) const;
 
         //- Permute (and shrink) a field by order_[0..n)
         template<class Type>

@@ -33,7 +33,8 @@ inline void Foam::sphCloud::forAllRanges
 (
     const point& p,
     const scalar R,
-    RangeFunction&& f
+    RangeFunction&& f,
+    const label firstRow
 ) const
 {
     const labelVector& nc = grid_.nCells();
@@ -58,7 +59,11 @@ inline void Foam::sphCloud::forAllRanges
     const label j0 = cellOf(rel.y() - R, nc.y());
     const label j1 = cellOf(rel.y() + R, nc.y());
 
-    for (label k = k0; k <= k1; ++k)
+    // Rows (j, k) before firstRow = j + ny k are skipped
+    const label kFirst = firstRow/nc.y();
+    const label jFirst = firstRow - kFirst*nc.y();
+
+    for (label k = max(k0, kFirst); k <= k1; ++k)
     {
         // Distance from p to the slab of cell layer k
         const scalar zLo = k*gs - rel.z();
@@ -69,7 +74,7 @@ inline void Foam::sphCloud::forAllRanges
             continue;
         }
 
-        for (label j = j0; j <= j1; ++j)
+        for (label j = (k == kFirst ? max(j0, jFirst) : j0); j <= j1; ++j)
         {
             const scalar yLo = j*gs - rel.y();
             const scalar dy = max(max(yLo, -yLo - gs), scalar(0));
@@ -88,6 +93,15 @@ inline void Foam::sphCloud::forAllRanges
             f(cellStart[row + i0], cellStart[row + i1 + 1]);
         }
     }
+}
+
+
+inline Foam::label Foam::sphCloud::firstPartnerRow(const label i) const
+{
+    return
+        grid_.nPoints() == size()
+      ? grid_.pointCell()[i]/grid_.nCells().x()
+      : 0;
 }
 
 

@@ -180,7 +180,8 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                     vx += lVx;
                     vy += lVy;
                     vz += lVz;
-                }
+                },
+                firstPartnerRow(i)
             );
 
             aR[i - off] += sumR;
@@ -302,7 +303,8 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                     ax += lAx;
                     ay += lAy;
                     az += lAz;
-                }
+                },
+                firstPartnerRow(i)
             );
 
             aX[i - off] += ax;
