@@ -87,6 +87,29 @@ def main():
                 row += " %9s %9s" % ("-", "-")
         print(row)
 
+    # Diagnostics that separate a time offset from a speed error: the
+    # front speed dZ/dT over 1.5 <= T <= 2.5 (least squares, independent of
+    # the time origin) and the time shift dT that best lays the SPH curve
+    # on the experiment (set C points with 1 <= T <= 2.5).  Reported only;
+    # the deviations above are unshifted.
+    r = ref["C"]
+    sel = (T >= 1.5) & (T <= 2.5)
+    rsel = (r[:, 0] >= 1.5) & (r[:, 0] <= 2.5)
+    if sel.sum() > 2 and rsel.sum() > 2:
+        sSph = np.polyfit(T[sel], Z[sel], 1)[0]
+        sExp = np.polyfit(r[rsel, 0], r[rsel, 1], 1)[0]
+        print("Front speed dZ/dT over 1.5 <= T <= 2.5: SPH %.3f, experiment"
+              " (set C) %.3f (%+.1f %%)" % (sSph, sExp, 100*(sSph - sExp)/sExp))
+    fit = (r[:, 0] >= 1) & (r[:, 0] <= 2.5)
+    if T.max() >= 2.5 and fit.sum() > 2:
+        shifts = np.linspace(-0.5, 0.5, 1001)
+        err = [np.sqrt(np.mean((np.interp(r[fit, 0] - d, T, Z)
+                                - r[fit, 1])**2)) for d in shifts]
+        k = int(np.argmin(err))
+        print("Best time shift of the SPH curve onto set C (1 <= T <= 2.5):"
+              " dT = %+.3f (rms %.3f in Z; %.3f unshifted)"
+              % (shifts[k], err[k], err[len(shifts)//2]))
+
     try:
         import matplotlib
         matplotlib.use("Agg")

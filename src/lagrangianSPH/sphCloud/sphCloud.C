@@ -667,7 +667,7 @@ void Foam::sphCloud::addWallForces()
     }
 
     const label n = size();
-    const scalar r0 = wallForce_.r0();
+    const scalar r0 = wallForce_->range();
     const scalar queryR = r0 + wallSkin_;
 
     label nThreads = 1;
@@ -701,14 +701,12 @@ void Foam::sphCloud::addWallForces()
             walls_.findContacts(positions_[i], queryR, contacts);
 
             scalar dMin = queryR;
-            vector f(Zero);
             for (const wallContact& c : contacts)
             {
                 dMin = min(dMin, c.distance);
-                f += wallForce_.f(c.distance)*c.normal;
             }
             wallClear_[i] = dMin;
-            dUdtNew_[i] += f;
+            dUdtNew_[i] += wallForce_->force(contacts);
         }
     }
 }
@@ -884,12 +882,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     g_(Zero),
     kernel_(),
     eos_(dict_),
-    wallForce_
-    (
-        dict_.subOrEmptyDict("wallForce"),
-        sqr(eos_.maxVelocity()),
-        0.5*dict_.get<scalar>("dx")
-    ),
+    wallForce_(),
     cflCoeff_(0.2),
     viscousCoeff_(0.125),
     forceCoeff_(0.25),
@@ -920,6 +913,10 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     nextId_(0)
 {
     readParameters();
+    wallForce_ = sphWallForce::New
+    (
+        dict_.subOrEmptyDict("wallForce"), dx_, h_, sqr(eos_.maxVelocity())
+    );
 
     // Feeds (after readParameters: dx and gravity)
     {
@@ -983,8 +980,9 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
         << ", h " << h_ << ", rho0 " << eos_.rho0() << ", c " << eos_.c()
         << ", gamma " << eos_.gamma() << ", nu " << nu_ << ", g " << g_
         << nl
-        << "    wall force D " << wallForce_.D() << ", r0 "
-        << wallForce_.r0() << ", density diffusion "
+        << "    wall force ";
+    wallForce_->writeInfo(Info);
+    Info<< ", density diffusion "
         << (deltaSPH_ > 0 ? "molteniColagrossi" : "none");
     if (hasDomain_)
     {

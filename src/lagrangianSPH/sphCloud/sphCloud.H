@@ -149,7 +149,7 @@ SourceFiles
 #include "vtkParticleWriter.H"
 #include "sphKernel.H"
 #include "taitEquationOfState.H"
-#include "monaghanWallForce.H"
+#include "sphWallForce.H"
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
@@ -240,8 +240,8 @@ private:
             //- Equation of state
             taitEquationOfState eos_;
 
-            //- Wall force
-            monaghanWallForce wallForce_;
+            //- Wall force (run-time selectable)
+            autoPtr<sphWallForce> wallForce_;
 
             //- Time-step coefficients
             scalar cflCoeff_;

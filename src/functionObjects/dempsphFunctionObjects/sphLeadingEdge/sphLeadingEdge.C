@@ -28,6 +28,8 @@ License
 
 #include "sphLeadingEdge.H"
 #include "sphCloud.H"
+#include "cellLinkedList.H"
+#include "SortableList.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -55,9 +57,12 @@ void Foam::functionObjects::sphLeadingEdge::writeFileHeader(Ostream& os)
     writeHeader(os, "Leading edge of SPH cloud " + cloudName_);
     writeHeaderValue(os, "direction", direction_);
     writeHeaderValue(os, "origin", origin_);
+    writeHeaderValue(os, "minNeighbours", minNeighbours_);
+    writeHeaderValue(os, "radius", radius_);
     writeCommented(os, "Time");
     writeTabbed(os, "front");
     writeTabbed(os, "nParticles");
+    writeTabbed(os, "nAhead");
     os  << nl;
 }
 
@@ -77,7 +82,9 @@ Foam::functionObjects::sphLeadingEdge::sphLeadingEdge
     direction_(1, 0, 0),
     origin_(Zero),
     halfSpacing_(false),
-    offset_(0)
+    offset_(0),
+    minNeighbours_(0),
+    radius_(0)
 {
     read(dict);
     writeFileHeader(file());
@@ -103,6 +110,14 @@ bool Foam::functionObjects::sphLeadingEdge::read(const dictionary& dict)
     origin_ = dict.lookupOrDefault<point>("origin", Zero);
     halfSpacing_ = dict.lookupOrDefault<Switch>("halfSpacing", false);
     offset_ = dict.lookupOrDefault<scalar>("offset", 0);
+    minNeighbours_ = dict.lookupOrDefault<label>("minNeighbours", 0);
+    radius_ = dict.lookupOrDefault<scalar>("radius", 0);
+    if (minNeighbours_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'minNeighbours' must be >= 0, got " << minNeighbours_
+            << exit(FatalIOError);
+    }
 
     return true;
 }
@@ -125,12 +140,60 @@ bool Foam::functionObjects::sphLeadingEdge::write()
     }
     const sphCloud& fluid = time_.lookupObject<sphCloud>(cloudName_);
 
-    scalar front = -GREAT;
-    for (const point& p : fluid.positions())
+    const pointField& x = fluid.positions();
+    const label n = x.size();
+    scalarField s(n);
+    forAll(x, i)
     {
-        front = max(front, (p - origin_) & direction_);
+        s[i] = (x[i] - origin_) & direction_;
     }
-    if (fluid.size())
+
+    // Furthest particle first; the first one with enough neighbours is
+    // the front (usually the very first: spray is rare)
+    scalar front = -GREAT;
+    label nAhead = 0;
+    if (minNeighbours_ == 0)
+    {
+        front = n ? max(s) : -GREAT;
+    }
+    else if (n)
+    {
+        const scalar r = radius_ > 0 ? radius_ : 1.5*fluid.dx();
+        if (r > fluid.kernel().support())
+        {
+            FatalErrorInFunction
+                << "radius " << r << " of " << name() << " is beyond the"
+                << " kernel support " << fluid.kernel().support()
+                << exit(FatalError);
+        }
+        const cellLinkedList& cll = fluid.cellList();
+        const labelList order(sortedOrder(s));
+        for (label k = n - 1; k >= 0; --k)
+        {
+            const label i = order[k];
+            label count = 0;
+            cll.forAllWithin
+            (
+                x,
+                x[i],
+                r,
+                [&](const label j, const vector&, const scalar)
+                {
+                    if (j != i)
+                    {
+                        ++count;
+                    }
+                }
+            );
+            if (count >= minNeighbours_)
+            {
+                front = s[i];
+                break;
+            }
+            ++nAhead;
+        }
+    }
+    if (n)
     {
         front += offset_ + (halfSpacing_ ? 0.5*fluid.dx() : 0);
     }
@@ -138,7 +201,8 @@ bool Foam::functionObjects::sphLeadingEdge::write()
     if (Pstream::master())
     {
         writeCurrentTime(file());
-        file() << tab << front << tab << fluid.size() << nl;
+        file()
+            << tab << front << tab << fluid.size() << tab << nAhead << nl;
     }
 
     return true;

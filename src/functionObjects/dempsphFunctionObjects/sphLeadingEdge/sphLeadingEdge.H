@@ -32,15 +32,27 @@ Group
 
 Description
     Logs the leading edge of an SPH fluid: the largest distance along a
-    direction, from an origin, reached by any fluid particle (plus an
-    optional offset, e.g. half a particle spacing for the surface in front
-    of the outermost particle centre).  For the dam break of Martin &
-    Moyce (1952) this is the surge-front position x measured from the
-    back wall.
+    direction, from an origin, reached by a fluid particle of the liquid
+    (plus an optional offset, e.g. half a particle spacing for the surface
+    in front of the outermost particle centre).  For the dam break of
+    Martin & Moyce (1952) this is the surge-front position x measured from
+    the back wall.
+
+    Which particles count as liquid (entries minNeighbours, radius): a
+    particle counts if at least minNeighbours other fluid particles lie
+    within radius of it.  The experimenter's front is the edge of the
+    continuous liquid layer seen through the side wall, not a drop thrown
+    ahead of it: an isolated particle (or a pair) ahead of the layer has
+    fewer neighbours than any particle of a layer one particle thick
+    (which has its neighbours across the depth and behind it), so it is
+    left out.  minNeighbours 0 (the default) counts every particle, as
+    before; the dam-break tutorial uses 3 within 1.5 dx (dx the initial
+    spacing): the nearest particles of a lattice layer are dx apart.
 
     Mesh-less (timeFunctionObject + writeFile): the data go to
     postProcessing/<name>/<startTime>/sphLeadingEdge.dat with columns
-    Time, front, nParticles.
+    Time, front, nParticles (all fluid particles), nAhead (particles
+    beyond the front that were left out as spray).
 
 Usage
     In system/controlDict functions:
@@ -54,6 +66,8 @@ Usage
         origin          (0 0 0);        // optional
         halfSpacing     yes;            // optional: add dx/2 of the fluid
         offset          0;              // optional extra offset
+        minNeighbours   3;              // optional, default 0 (any particle)
+        radius          0.03;           // optional, default 1.5 dx
         writeControl    timeStep;
         writeInterval   5;
     }
@@ -103,6 +117,12 @@ class sphLeadingEdge
 
         //- Extra offset
         scalar offset_;
+
+        //- Fewest neighbours of a particle that counts (0: any)
+        label minNeighbours_;
+
+        //- Neighbour radius, <= 0: 1.5 dx of the fluid
+        scalar radius_;
 
 
 protected:

@@ -23,13 +23,13 @@ License
     You should have received a copy of the GNU General Public License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
-
 Class
-    Foam::monaghanWallForce
+    Foam::wallForces::monaghan
 
 Description
     Repulsive boundary force of Monaghan (1994) between a fluid particle
-    and a wall, per unit mass of the particle:
+    and a wall, per unit mass of the particle (the paper's force, the
+    default of sphWallForce):
     \verbatim
         f = D [ (r0/r)^p1 - (r0/r)^p2 ] n / r     r < r0,  0 beyond
     \endverbatim
@@ -41,7 +41,9 @@ Description
     r0 is Monaghan's initial spacing between the fluid and the wall.  A
     fluid filled on a lattice of spacing dx up to a wall starts dx/2 from
     it, so r0 defaults to dx/2: the initial state is then free of wall
-    forces (r0 = dx would blow the first layer off the walls).
+    forces (r0 = dx would blow the first layer off the walls).  D is of
+    the order of the largest velocity squared (Monaghan: 5 g H for a
+    column of height H); default maxVelocity^2.
 
     References:
     \verbatim
@@ -54,10 +56,12 @@ Usage
     \verbatim
     wallForce
     {
-        D       19.6;   // optional, default maxVelocity^2
-        r0      0.01;   // optional, default dx/2 (initial wall distance)
-        p1      12;     // optional
-        p2      4;      // optional
+        type    monaghan;   // optional (default)
+        D       19.6;       // optional, default maxVelocity^2
+        r0      0.01;       // optional, default dx/2 (initial wall distance)
+        p1      12;         // optional
+        p2      4;          // optional
+        corners sum;        // optional, see sphWallForce
     }
     \endverbatim
 
@@ -69,18 +73,22 @@ SourceFiles
 #ifndef monaghanWallForce_H
 #define monaghanWallForce_H
 
-#include "dictionary.H"
+#include "sphWallForce.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+namespace wallForces
+{
 
 /*---------------------------------------------------------------------------*\
-                      Class monaghanWallForce Declaration
+                          Class monaghan Declaration
 \*---------------------------------------------------------------------------*/
 
-class monaghanWallForce
+class monaghan final
+:
+    public sphWallForce
 {
     // Private Data
 
@@ -97,22 +105,30 @@ class monaghanWallForce
 
 public:
 
+    //- Runtime type information
+    TypeName("monaghan");
+
+
     // Constructors
 
         //- Construct from the 'wallForce' sub-dictionary (may be empty)
-        //  with the defaults of D and r0
-        monaghanWallForce
+        monaghan
         (
             const dictionary& dict,
-            const scalar defaultD,
-            const scalar defaultR0
+            const scalar dx,
+            const scalar h,
+            const scalar defaultD
         );
+
+
+    //- Destructor
+    virtual ~monaghan() = default;
 
 
     // Member Functions
 
         //- Range
-        scalar r0() const
+        virtual scalar range() const
         {
             return r0_;
         }
@@ -124,7 +140,7 @@ public:
         }
 
         //- Magnitude of the force per unit mass at distance r (along n)
-        inline scalar f(const scalar r) const
+        virtual scalar f(const scalar r) const
         {
             if (r >= r0_)
             {
@@ -133,11 +149,15 @@ public:
             const scalar x = r0_/max(r, 1e-3*r0_);
             return D_*(std::pow(x, p1_) - std::pow(x, p2_))/max(r, 1e-3*r0_);
         }
+
+        //- One-line description for the log
+        virtual void writeInfo(Ostream& os) const;
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace wallForces
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
