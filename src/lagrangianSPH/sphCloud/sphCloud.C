@@ -297,6 +297,27 @@ void Foam::sphCloud::createInitialFluid()
     const scalar magG = mag(g_);
     const vector gHat(magG > 0 ? g_/magG : vector::zero);
 
+    // A lattice point nearer a wall than the lattice's own wall distance
+    // dx/2 starts inside the repulsive force's range and is launched (from
+    // 0.8 r0 with about sqrt(1.5 D), metres per second).  Lattices cut by
+    // curved or oblique walls leave such points: they are moved out along
+    // the wall normal to the clearance (push, the default: no gap, no mass
+    // lost) or left out (drop)
+    const scalar clearance =
+        (1 - 1e-6)*fluidDict.lookupOrDefault<scalar>("wallClearance", 0.5*dx_);
+    const word action
+    (
+        fluidDict.lookupOrDefault<word>("wallClearanceAction", "push")
+    );
+    if (action != "push" && action != "drop")
+    {
+        FatalIOErrorInFunction(fluidDict)
+            << "entry 'wallClearanceAction' must be push or drop, got "
+            << action << exit(FatalIOError);
+    }
+    const bool push = (action == "push");
+    DynamicList<wallContact> contacts;
+
     for (const entry& e : fluidDict)
     {
         if (!e.isDict())
@@ -320,8 +341,38 @@ void Foam::sphCloud::createInitialFluid()
         }
         top += 0.5*dx_;
 
-        for (const point& p : lattice)
+        label nClose = 0;
+        const label nBefore = pts.size();
+        for (point p : lattice)
         {
+            if (clearance > 0 && !walls_.empty())
+            {
+                contacts.clear();
+                walls_.findContacts(p, clearance, contacts);
+                if (contacts.size())
+                {
+                    ++nClose;
+                    if (!push)
+                    {
+                        continue;
+                    }
+                    // Out of each wall in turn (corners: both), checked
+                    // once more; a point that cannot be cleared is dropped
+                    for (label iter = 0; iter < 3 && contacts.size(); ++iter)
+                    {
+                        for (const wallContact& c : contacts)
+                        {
+                            p += (clearance*(1 + 1e-6) - c.distance)*c.normal;
+                        }
+                        contacts.clear();
+                        walls_.findContacts(p, clearance, contacts);
+                    }
+                    if (contacts.size())
+                    {
+                        continue;
+                    }
+                }
+            }
             pts.append(p);
             Us.append(U0);
             if (hydrostatic && magG > 0)
@@ -336,7 +387,13 @@ void Foam::sphCloud::createInitialFluid()
         }
 
         Info<< "fluid: region " << region->name() << " (" << region->type()
-            << "): " << lattice.size() << " particles" << endl;
+            << "): " << pts.size() - nBefore << " particles";
+        if (nClose)
+        {
+            Info<< " (" << nClose << " lattice points nearer a wall than "
+                << clearance << (push ? " moved out)" : " left out)");
+        }
+        Info<< endl;
     }
 
     const label n = pts.size();

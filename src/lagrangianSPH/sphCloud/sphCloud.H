@@ -108,6 +108,9 @@ Usage
 
     initialFluid
     {
+        wallClearance   0.01;       // optional, default dx/2: lattice points
+                                    // nearer a wall are moved out to it
+        wallClearanceAction push;   // optional: push (default) or drop
         column
         {
             type        box;        // any particleRegion
