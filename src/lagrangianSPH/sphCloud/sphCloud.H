@@ -74,8 +74,11 @@ Description
     range and the inner loops are unit-stride and vectorise), and the
     list is rebuilt only when the particles have moved further than a skin
     since (a Verlet-list idea without the list: no per-pair memory).  Pair
-    loops gather over each particle's neighbours, so the result does not
-    depend on the number of OpenMP threads.  Storage order changes inside
+    loops evaluate each pair once and update both particles, every thread
+    into its own accumulators, summed in thread order: deterministic, and
+    independent of the number of OpenMP threads up to round-off.  Clouds
+    smaller than minParallelSize run on one thread (barriers would cost
+    more than the loops).  Storage order changes inside
     evolve(): use ids() to follow particles.
 
     Robustness: particles leaving the domain box are removed and counted;

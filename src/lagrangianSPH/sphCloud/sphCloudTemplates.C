@@ -27,12 +27,29 @@ License
 Description
     The pair sweeps of sphCloud.
 
-    Each particle i gathers over the index ranges of its cell stencil
-    (forAllRanges): storage is in cell order, so every range is
-    unit-stride and its loop is an OpenMP simd reduction (AVX-512 with
-    -march=native), branch-free: pairs beyond the support and the self
-    pair contribute exact zeros.  The sums of the ranges are added in a
-    fixed order, so the result does not depend on the thread count.
+    The continuity/XSPH and force sweeps are symmetric: each pair is
+    evaluated once, from the particle with the lower index, and both sides
+    are updated (the per-pair terms are in sphPairTerms.H).  Particle i
+    visits the index ranges of its cell stencil (forAllRanges) from the
+    row of its own cell on, clipped to the indices after i: storage is in
+    cell order, so every range is unit-stride and its loop is an OpenMP
+    simd loop (AVX-512 with -march=native), branch-free (pairs beyond the
+    support contribute exact zeros), with a reduction for the i side and
+    unit-stride read-modify-writes for the partners.  Each thread adds
+    into its own window of accumulators (its particles and the partners
+    they reach, setupPairWindows); the windows are summed in thread order.
+    So a run is deterministic for a given thread count, and runs on
+    different thread counts differ at round-off only (the contributions
+    of pairs across two threads' particles are added in another order).
+
+    Measured and dropped (25k dam break, 1 thread, CPU time, A/B):
+    - rounding each range up to whole 8-lane vectors with masked lanes
+      (instead of gcc's 4-lane/scalar remainder): 0.53 -> 0.33 M
+      particle-steps per CPU-second, slower;
+    - one fused sweep per step (Adams-Bashforth 2 predictor, trapezoidal
+      corrector, stable and slightly dissipative for omega dt < 0.65):
+      0.72 -> 0.44 M, slower with gcc 12 (one loop with eight sums, or
+      two loops per range), cause not found.
     (A version with fixed 8-lane chunks and per-lane sums, which would
     save the per-range horizontal sums, was not vectorised by gcc 12.)
 
