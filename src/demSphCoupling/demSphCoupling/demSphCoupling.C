@@ -109,6 +109,11 @@ void Foam::demSphCoupling::exchange(const Kernel& kernel)
         grains_.positions(), grains_.d(), grains_.U(),
         fluid_.eps(), fluid_.fInt(), grains_.fExt()
     );
+    exchange_.fluidFractionGradient
+    (
+        kernel, epsMin_, fluid_.positions(), grains_.positions(),
+        fluid_.eps(), fluid_.gradEps()
+    );
 }
 
 
@@ -158,15 +163,27 @@ Foam::demSphCoupling::demSphCoupling
         << ", Shepard sum dry/wet " << force_.shepardDry() << "/"
         << force_.shepardWet()
         << ", kernel support " << fluid.kernel().support() << nl << endl;
+
+    // A new fluid lattice through the grains (initialFluid
+    // fluidFractionFromGrains): mass and density times eps_a, so that the
+    // mixture starts at the fluid's own density (V = m/rhoBar unchanged,
+    // hence the same eps_a and fInt)
+    if (fluid_.initialFluidFractionPending())
+    {
+        compute();
+        const scalarField eps(fluid_.eps());
+        fluid_.setInitialFluidFraction(eps);
+        Info<< "DEM-SPH coupling: initial fluid scaled by the fluid fraction"
+            << " of the grains, eps " << gMin(eps) << " .. " << gMax(eps)
+            << nl << endl;
+    }
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::demSphCoupling::update()
+void Foam::demSphCoupling::compute()
 {
-    const scalar start = wallClock();
-
     const label nf = fluid_.size();
     const scalarField& mf = fluid_.mass();
     const scalarField& rhof = fluid_.rho();
@@ -193,6 +210,14 @@ void Foam::demSphCoupling::update()
     {
         exchange(kernel);
     }
+}
+
+
+void Foam::demSphCoupling::update()
+{
+    const scalar start = wallClock();
+
+    compute();
 
     elapsed_ += wallClock() - start;
     ++nUpdates_;

@@ -33,7 +33,10 @@ Description
 
       - fluid fraction at each fluid particle, eps_a = 1 - sum_i V_i W_ai,
         bounded below by epsMin, into fluid.eps() (the fluid's equation of
-        state uses rhoBar/(eps rho0));
+        state uses rhoBar/(eps rho0)), and its gradient
+        -sum_i V_i grad_a W_ai (zero at the floor) into fluid.gradEps() (the
+        fluid's continuity and the drift of eps between updates, see
+        sphCloud's pressureGradient fluidDensity);
       - fluid fraction and velocity at each grain by Shepard interpolation,
         eps_i = sum_a eps_a V_a W_ai / sum_a V_a W_ai (likewise u_f);
       - interaction force on each grain F_int = F_D/eps - V_i rho_f g with
@@ -53,6 +56,8 @@ Description
     fixed; the drag relaxation time m/K of mm grains is >~ 1e-3 s, far
     above the SPH step).
 
+    A fluid created with initialFluid fluidFractionFromGrains (see
+    sphCloud) gets the fluid fraction of the grains at construction.
     Wall-clock time spent in update() is accumulated (elapsedTime()) and
     printed with the run's share at write times.
 
@@ -163,6 +168,9 @@ class demSphCoupling
             const scalar upper
         );
 
+        //- The exchange of the current state (no timing, no output)
+        void compute();
+
         //- Write the grain-side fields to <time>/coupling
         void write() const;
 
@@ -237,7 +245,8 @@ public:
         }
 
         //- Exchange the interaction forces for the state at the start of
-        //  the step: sets fluid.eps(), fluid.fInt() and grains.fExt()
+        //  the step: sets fluid.eps(), fluid.gradEps(), fluid.fInt() and
+        //  grains.fExt()
         void update();
 
         //- Print the time spent in the coupling and its share of the

@@ -173,6 +173,22 @@ public:
         );
 
 
+        //- Gradient of the fluid fraction at the fluid particles of the
+        //  last compute, grad eps_a = -sum_i V_i grad_a W_ai (zero where
+        //  eps_a is at the floor epsMin or no grain is near).  Kernel has
+        //  scalar F(r) const = (dW/dr)/r.  Same pairs as compute().
+        template<class Kernel>
+        void fluidFractionGradient
+        (
+            const Kernel& kernel,
+            const scalar epsMin,
+            const UList<point>& xf,
+            const UList<point>& xg,
+            const UList<scalar>& epsf,
+            UList<vector>& gradEps
+        ) const;
+
+
         // Results at the grains of the last compute
 
             //- Shepard sums S_i

@@ -215,4 +215,45 @@ void Foam::demSphInteraction::compute
 }
 
 
+template<class Kernel>
+void Foam::demSphInteraction::fluidFractionGradient
+(
+    const Kernel& kernel,
+    const scalar epsMin,
+    const UList<point>& xf,
+    const UList<point>& xg,
+    const UList<scalar>& epsf,
+    UList<vector>& gradEps
+) const
+{
+    const label nf = xf.size();
+    const label nq = queryFluid_.size();
+    const labelList& nbr = fluidGrains_.neighbours();
+
+    #pragma omp parallel for schedule(static)
+    for (label a = 0; a < nf; ++a)
+    {
+        gradEps[a] = Zero;
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label q = 0; q < nq; ++q)
+    {
+        const label a = queryFluid_[q];
+        if (epsf[a] <= epsMin)
+        {
+            continue;       // the floor is flat
+        }
+        vector g = Zero;
+        for (label n = fluidGrains_.begin(q); n < fluidGrains_.end(q); ++n)
+        {
+            const label i = nbr[n];
+            const vector r(xf[a] - xg[i]);
+            g -= (Vg_[i]*kernel.F(mag(r)))*r;
+        }
+        gradEps[a] = g;
+    }
+}
+
+
 // ************************************************************************* //

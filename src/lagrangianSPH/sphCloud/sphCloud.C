@@ -121,6 +121,29 @@ void Foam::sphCloud::readParameters()
 
     kernel_ = sphKernel::New(dict, h_);
 
+    // Pressure term (see the header)
+    {
+        const word form
+        (
+            dict.lookupOrDefault<word>("pressureGradient", "fluidDensity")
+        );
+        if (form == "fluidDensity")
+        {
+            pressureFluidDensity_ = true;
+        }
+        else if (form == "superficialDensity")
+        {
+            pressureFluidDensity_ = false;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict)
+                << "unknown pressureGradient " << form
+                << ", valid forms: (fluidDensity superficialDensity)"
+                << exit(FatalIOError);
+        }
+    }
+
     // Density diffusion: none (default) or molteniColagrossi
     {
         const dictionary ddDict(dict.subOrEmptyDict("densityDiffusion"));
@@ -289,6 +312,8 @@ void Foam::sphCloud::createInitialFluid()
             << exit(FatalIOError);
     }
     const dictionary& fluidDict = dict_.subDict("initialFluid");
+    initialFluidFractionPending_ =
+        fluidDict.lookupOrDefault<Switch>("fluidFractionFromGrains", false);
 
     DynamicList<point> pts;
     DynamicList<vector> Us;
@@ -352,6 +377,7 @@ void Foam::sphCloud::createInitialFluid()
     mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
     eps_.setSize(n, 1);
     fInt_.setSize(n, Zero);
+    gradEps_.setSize(n, Zero);
     p_.setSize(n);
     forAll(p_, i)
     {
@@ -390,6 +416,7 @@ void Foam::sphCloud::resizePairData(const label n)
     srho_.setSize(np);
     sInvRho_.setSize(np);
     sP_.setSize(np);
+    sInvEps_.setSize(np);
     sm_.setSize(np);
     if (deltaSPH_ > 0)
     {
@@ -403,6 +430,7 @@ void Foam::sphCloud::resizePairData(const label n)
         sux_[i] = suy_[i] = suz_[i] = 0;
         srho_[i] = sInvRho_[i] = 1;
         sP_[i] = 0;
+        sInvEps_[i] = 1;
         sm_[i] = 0;
         if (deltaSPH_ > 0)
         {
@@ -468,6 +496,7 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     permute(mass_, n);
     permute(eps_, n);
     permute(fInt_, n);
+    permute(gradEps_, n);
     permute(dUdt_, n);
     permute(drhodt_, n);
     permute(dxsph_, n);
@@ -545,9 +574,20 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
         srho_[i] = r;
         sInvRho_[i] = 1/r;
         sm_[i] = mass_[i];
+        // 1/eps of the fluidDensity form's pair terms
+        sInvEps_[i] = pressureFluidDensity_ ? 1/eps_[i] : 1;
         if (forces)
         {
-            sP_[i] = eos_.p(r, eps_[i])/(r*r);
+            // Terms of pressurePair
+            if (pressureFluidDensity_)
+            {
+                const scalar e = eps_[i];
+                sP_[i] = eos_.p(r, e)*e/(r*r);
+            }
+            else
+            {
+                sP_[i] = eos_.p(r, eps_[i])/(r*r);
+            }
         }
         else if (diffusion)
         {
@@ -708,7 +748,9 @@ void Foam::sphCloud::addWallForces()
                 f += wallForce_.f(c.distance)*c.normal;
             }
             wallClear_[i] = dMin;
-            dUdtNew_[i] += f;
+            // fluidDensity form: the wall holds the pressure of the
+            // mixture, an acceleration 1/eps like the pressure term's
+            dUdtNew_[i] += pressureFluidDensity_ ? f/eps_[i] : f;
         }
     }
 }
@@ -901,6 +943,8 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     domain_(),
     hasDomain_(false),
     profiling_(false),
+    pressureFluidDensity_(true),
+    initialFluidFractionPending_(false),
     grid_(1),
     gridOrigin_(Zero),
     maxDisp_(0),
@@ -951,7 +995,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
             runTime, name(), wordList(1, "water"), zones_.slotNames()
         )
     );
-    if (!ledger_->restarted())
+    if (!ledger_->restarted() && !initialFluidFractionPending_)
     {
         forAll(mass_, i)
         {
@@ -985,7 +1029,9 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
         << nl
         << "    wall force D " << wallForce_.D() << ", r0 "
         << wallForce_.r0() << ", density diffusion "
-        << (deltaSPH_ > 0 ? "molteniColagrossi" : "none");
+        << (deltaSPH_ > 0 ? "molteniColagrossi" : "none")
+        << ", pressure gradient "
+        << (pressureFluidDensity_ ? "fluidDensity" : "superficialDensity");
     if (hasDomain_)
     {
         Info<< ", domain " << domain_;
@@ -1103,6 +1149,31 @@ void Foam::sphCloud::updateRates()
 }
 
 
+void Foam::sphCloud::setInitialFluidFraction(const scalarField& eps)
+{
+    if (!initialFluidFractionPending_ || eps.size() != size())
+    {
+        FatalErrorInFunction
+            << "no initial fluid waiting for its fluid fraction, or "
+            << eps.size() << " values for " << size() << " particles"
+            << exit(FatalError);
+    }
+
+    // Same volume m/rhoBar, fluid density rhoBar/eps unchanged
+    forAll(mass_, i)
+    {
+        mass_[i] *= eps[i];
+        rho_[i] *= eps[i];
+        eps_[i] = eps[i];
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+        ledger_->recordInitial(0, mass_[i]);
+    }
+    initialFluidFractionPending_ = false;
+
+    updateRates();
+}
+
+
 void Foam::sphCloud::injectFeed()
 {
     if (feeds_.empty())
@@ -1142,6 +1213,7 @@ void Foam::sphCloud::injectFeed()
     mass_.setSize(n);
     eps_.setSize(n);
     fInt_.setSize(n);
+    gradEps_.setSize(n);
     for (label k = 0; k < nNew; ++k)
     {
         const label i = n0 + k;
@@ -1153,6 +1225,7 @@ void Foam::sphCloud::injectFeed()
         p_[i] = eos_.p(rho_[i], eps_[i]);
         mass_[i] = m;
         fInt_[i] = Zero;
+        gradEps_[i] = Zero;
         ledger_->recordFed(0, m);
     }
 
@@ -1180,6 +1253,13 @@ void Foam::sphCloud::evolve()
 
     // Half kick and half drift
     const double t0 = now();
+    if (initialFluidFractionPending_)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "initialFluid fluidFractionFromGrains needs the DEM-SPH"
+            << " coupling (constant/couplingProperties) to set it"
+            << exit(FatalIOError);
+    }
     checkStart();
     const scalar wallDisp = wallDisplacement();
     scalar maxStep = 0;
@@ -1192,6 +1272,10 @@ void Foam::sphCloud::evolve()
         U_[i] += dtHalf*dUdt_[i];
         const vector d(dtHalf*(U_[i] + dxsph_[i]));
         positions_[i] += d;
+        if (pressureFluidDensity_)
+        {
+            driftEps(i, d);
+        }
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);
@@ -1231,6 +1315,10 @@ void Foam::sphCloud::evolve()
         rho_[i] += dt*drhodt_[i];
         const vector d(dtHalf*(U_[i] + dxsphNew_[i]));
         positions_[i] += d;
+        if (pressureFluidDensity_)
+        {
+            driftEps(i, d);
+        }
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);

@@ -47,6 +47,54 @@ Description
     and optionally the density diffusion of Molteni & Colagrossi (2009),
     off by default.
 
+    Mixtures (keyword pressureGradient; both identical for eps = 1 and
+    where no grain is near):
+    \verbatim
+      superficialDensity: the paper's equations as written above
+      fluidDensity (default):
+        D u_a/Dt|p  = - 1/eps_a sum_b m_b/eps_b (p_a/rho_a^2 + p_b/rho_b^2)
+                          grad_a W_ab
+        D rhoBar_a/Dt = eps_a sum_b m_b/eps_b u_ab . grad_a W_ab
+                        + rho_a (u_a + xsph_a) . grad eps_a
+        eps_a drifts with the particle, eps_a += grad eps_a . dr_a, between
+        the coupling's updates; the wall force is divided by eps_a
+    \endverbatim
+    rho = rhoBar/eps is the fluid's own density, m/eps = rho V (V = m/rhoBar
+    the volume a particle occupies), grad eps_a = -sum_i V_i grad_a W_ai
+    from the coupling (gradEps()).  Both pressure terms are -grad p/rhoBar
+    in the continuum (model B: the fluid carries the whole pressure
+    gradient, the grains get F_D/eps - V rho_f g).  Why not the paper's:
+      - statics: it gets -grad p/rhoBar as grad(p/rhoBar) + p/rhoBar^2 grad
+        rhoBar, two large terms that cancel where eps varies, each with an
+        O(1) kernel error where eps changes over a kernel (a bed's top,
+        walls, the pores): a mixture at rest (grad p = rho_f g) is pushed
+        by ~0.7 g on average and up to 1.5-8 g.  The fluidDensity term is
+        the standard SPH pressure term of a fluid of density rho (varies
+        ~1 %) over 1/eps_a: residual 0.05 g in a bed (as in clear water)
+        on a lattice of uniform V, and the pair force V_a V_b rho_a rho_b
+        (p_a/rho_a^2 + p_b/rho_b^2) grad W is antisymmetric (momentum is
+        conserved exactly);
+      - dynamics: with the paper's continuity and equation of state the
+        pressure of a particle follows eps at its position, which the
+        coupling updates one step late: a delayed spring of stiffness
+        ~ rho0 c^2 |grad eps|/(eps^2 rho h) (|grad eps| ~ 100/m in a bed)
+        that the leapfrog amplifies at ~ (stiffness) dt/2 ~ 300/s: pore
+        fluid noise grows to 0.2-1 m/s in 0.1 s whatever pressure term.
+        With the continuity above and the drifting eps, rho_a changes by
+        sum_b (m_b/eps_b) u_ab . grad W only, the drift through the eps
+        field cancels exactly, and pressure term and continuity are the
+        adjoint pair of standard SPH (energy sum_a m_a |u_a|^2/2 +
+        (m_a/eps_a) e(rho_a) conserved up to the slow change of m/eps).
+        The grains' motion still compresses the fluid (eps changes at a
+        fixed point at each coupling update, rhoBar does not).
+    The wall force (Monaghan's, an acceleration) balances the pressure of
+    the truncated kernel next to a wall, which the 1/eps_a of the pressure
+    term raises: divided by eps_a too, the fluid keeps the stand-off
+    distance of pure water next to the wall inside a bed.
+    A mixture at rest needs V = m/rhoBar uniform: a lattice of spacing dx
+    with m_a = eps_a rho0 dx^3 and rhoBar_a = eps_a rho(p), p the water
+    column (initialFluid fluidFractionFromGrains).
+
     Time integration: Stoermer-Verlet (kick-drift-kick) with the density
     drifting like a position, which makes the coupled velocity-density
     (acoustic) system symplectic, neutrally stable and second order:
@@ -106,8 +154,16 @@ Usage
     densityReinitialisation { interval 20; }      // optional Shepard filter
     profiling       false;          // optional: time split at write times
 
+    pressureGradient fluidDensity;  // optional: | superficialDensity
+
     initialFluid
     {
+        // optional: each particle's mass and density times the fluid
+        // fraction eps_a of the grains at the start (set by the coupling
+        // before the first step: a lattice of uniform V = dx^3 through a
+        // bed, m_a = eps_a rho0 dx^3, rhoBar_a = eps_a rho(p))
+        fluidFractionFromGrains false;
+
         column
         {
             type        box;        // any particleRegion
@@ -267,6 +323,14 @@ private:
             //- Print the time split at write times
             bool profiling_;
 
+            //- Pressure term: fluidDensity form (else the paper's
+            //  superficialDensity form)
+            bool pressureFluidDensity_;
+
+            //- The initial fluid waits for the fluid fraction of the grains
+            //  (setInitialFluidFraction); its mass is not booked yet
+            bool initialFluidFractionPending_;
+
 
         // Particle data (storage in cell order, see ids())
 
@@ -294,6 +358,9 @@ private:
             //- Interaction forces (set by the coupling)
             vectorField fInt_;
 
+            //- Gradients of the fluid fraction (set by the coupling)
+            vectorField gradEps_;
+
             //- Rates: acceleration of the last force sweep, density rate and
             //  XSPH velocity correction of the last density sweep
             vectorField dUdt_;
@@ -314,6 +381,9 @@ private:
             scalarField sx_, sy_, sz_;
             scalarField sux_, suy_, suz_;
             scalarField srho_, sInvRho_, sP_, sm_;
+
+            //- 1/eps (pressureGradient fluidDensity) or 1
+            scalarField sInvEps_;
 
             //- Intrinsic density rhoBar/eps (density diffusion only)
             scalarField sRhoI_;
@@ -422,6 +492,33 @@ private:
         //  dtPredict dUdt, the density (and for the force sweep the
         //  pressure terms), with padding past the last particle
         void pack(const scalar dtPredict, const bool forces);
+
+        //- Pressure coefficient of a pair: the acceleration of a is
+        //  -m_b pressurePair(Q_a, iE_a, Q_b, iE_b) grad_a W_ab with the
+        //  packed Q = p eps/rhoBar^2, iE = 1/eps (fluidDensity form) or
+        //  Q = p/rhoBar^2, iE = 1 (the paper's superficialDensity form)
+        static inline scalar pressurePair
+        (
+            const scalar Qa,
+            const scalar iEa,
+            const scalar Qb,
+            const scalar iEb
+        )
+        {
+            return Qa*iEb + Qb*iEa;
+        }
+
+        //- fluidDensity form: eps of particle i follows its drift d
+        //  through the grains' field (linear, with the gradient the
+        //  coupling set) until the coupling's next update, so that the
+        //  equation of state sees the same eps change as the continuity
+        //  (a fluid fraction one step late acts as a delayed spring of
+        //  stiffness ~ rho0 c^2 |grad eps|/(eps^2 rho h), which the
+        //  leapfrog amplifies at a rate of ~ its square times dt/2)
+        inline void driftEps(const label i, const vector& d)
+        {
+            eps_[i] = min(max(eps_[i] + (gradEps_[i] & d), 0.01), 1.0);
+        }
 
         //- Continuity and XSPH sweep: drhodt_ and dxsphNew_
         template<class Kernel, bool DensityDiffusion>
@@ -542,6 +639,13 @@ public:
             //- Interaction forces, set by the coupling before evolve()
             inline vectorField& fInt();
 
+            //- Gradients of the fluid fraction, set by the coupling before
+            //  evolve() (continuity of the fluidDensity form)
+            vectorField& gradEps()
+            {
+                return gradEps_;
+            }
+
             //- Acceleration of the last evaluation
             inline const vectorField& dUdt() const;
 
@@ -610,6 +714,18 @@ public:
 
             //- Recompute the rates at the current state (after editing it)
             void updateRates();
+
+            //- Is the initial fluid waiting for the grains' fluid fraction
+            //  (initialFluid fluidFractionFromGrains, a new run)?
+            bool initialFluidFractionPending() const
+            {
+                return initialFluidFractionPending_;
+            }
+
+            //- Give the initial fluid the fluid fraction eps (storage
+            //  order) of the grains: mass and density times eps, books
+            //  the initial mass, recomputes the rates (fInt() as set)
+            void setInitialFluidFraction(const scalarField& eps);
 
 
         // Write

@@ -86,6 +86,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar* __restrict__ rho = srho_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
     const scalar* __restrict__ m = sm_.cdata();
+    const scalar* __restrict__ invEps = sInvEps_.cdata();
     const scalar* __restrict__ rhoI = DensityDiffusion ? sRhoI_.cdata() : rho;
 
     #pragma omp parallel for schedule(static)
@@ -130,8 +131,9 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         const scalar uyab = uyi - uy[j];
                         const scalar uzab = uzi - uz[j];
 
-                        // Continuity: m_b u_ab . grad_a W_ab
-                        lR += mj*f*(uxab*dx + uyab*dy + uzab*dz);
+                        // Continuity: m_b u_ab . grad_a W_ab (fluidDensity
+                        // form: m_b/eps_b, see the header)
+                        lR += mj*invEps[j]*f*(uxab*dx + uyab*dy + uzab*dz);
 
                         // XSPH: m_b/rhoHat_ab (u_b - u_a) W_ab
                         const scalar xc = 2*mj*w/(rhoi + rho[j]);
@@ -168,9 +170,20 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             vz += sVz[l];
         }
 
+        dxsphNew_[i] = xsphEps*vector(vx, vy, vz);
+        if (pressureFluidDensity_)
+        {
+            // eps_a sum_b m_b/eps_b u_ab . grad W + rho_a dr_a/dt . grad eps_a:
+            // the fluid density rhoBar/eps changes with the fluid's own
+            // compression and with the grains' motion (eps at a fixed point),
+            // not with the particle's drift through the eps field
+            const scalar e = eps_[i];
+            sumR =
+                e*sumR
+              + (rhoi/e)*((vector(uxi, uyi, uzi) + dxsphNew_[i]) & gradEps_[i]);
+        }
         drhodt_[i] =
             DensityDiffusion ? sumR + ddCoeff*eps_[i]*sumD : sumR;
-        dxsphNew_[i] = xsphEps*vector(vx, vy, vz);
     }
 }
 
@@ -193,6 +206,7 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     const scalar* __restrict__ uz = suz_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
     const scalar* __restrict__ P = sP_.cdata();
+    const scalar* __restrict__ invEps = sInvEps_.cdata();
     const scalar* __restrict__ m = sm_.cdata();
 
     #pragma omp parallel for schedule(static)
@@ -206,6 +220,7 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
         const scalar uzi = uz[i];
         const scalar invRhoi = invRho[i];
         const scalar Pi = P[i];
+        const scalar invEpsi = invEps[i];
 
         scalar sAx[simdWidth] = {};
         scalar sAy[simdWidth] = {};
@@ -232,8 +247,9 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
 
                         const scalar mj = m[j];
 
-                        // Pressure: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W
-                        const scalar pc = -mj*(Pi + P[j])*f;
+                        // Pressure (see pressurePair)
+                        const scalar pc =
+                            -mj*pressurePair(Pi, invEpsi, P[j], invEps[j])*f;
 
                         // Morris: m_b nu (1/rho_a + 1/rho_b)
                         //         (r_ab . grad_a W_ab)/(r_ab^2 + delta^2) u_ab

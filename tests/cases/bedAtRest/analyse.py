@@ -1,15 +1,36 @@
 #!/usr/bin/python3
-"""Checks of the bedAtRest case (coupled stage).
+"""Checks of the bedAtRest case (coupled stage), at the end of the run
+(T_WET, after T_WET - T_SETTLE s without fluid damping).
 
-  - the bed stays at rest: every grain within 0.1 d of where it started,
-    mean grain speed below 2 mm/s at the end;
-  - the fluid pressure at the bottom matches the column: the mean pressure
-    of the lowest layer of fluid particles against rho_f g (H - z), H the
-    water level (top particles + dx/2), within 10 %: the pore pressure of a
-    bed at rest is hydrostatic, the buoyant weight of the bed goes to the
-    floor through the contacts;
+Expected state.  With F_int = F_D/eps - V_i rho_f g on the grains and its
+reaction on the fluid, the continuous equations at rest (u = v = 0, so
+F_D = 0) give for the fluid  0 = -grad p + eps rho_f g + (1 - eps) rho_f g,
+i.e. grad p = rho_f g: the pore pressure is the pure-water hydrostatic one,
+p = rho_f g (H - z), and the buoyant weight (rho_p - rho_f) V g of every
+grain goes to the floor through the contacts.  (The "mixture" column
+rho_mix g H, which also carries the buoyant weight of the grains, is the
+pore pressure of a fluidised bed, not of one at rest; it is printed for
+comparison.)
+
+Checks (the SPH's own pressure of the lowest particle layer is 30-50 %
+above the column even in pure water, from the wall force and the
+truncated kernel, so the pore pressure is measured by a fit):
+  - the bed stays at rest: every grain within 0.1 d of where it started
+    (contact overlaps are ~1e-3 d; a grain that rolls off its place moves
+    ~0.5 d), mean grain speed below 2 mm/s (below 1 % of the settling
+    speed of one bead, 0.3 m/s);
+  - the pore pressure is the water column: a least-squares fit
+    p = p0 - k z over the fluid particles at least 2h from the side walls,
+    the floor and the free surface gives k within 5 % of rho_f g and
+    p0 within 5 % of rho_f g H (H the water level, top particles + dx/2);
+    the mixture column would be 26 % above at the floor;
+  - the fluid is at rest: mean fluid speed below 1.5 cm/s over all and
+    below 3 cm/s in the bed (eps < 0.9), where a 3 cm/s slip drags a bead
+    with ~12 % of its buoyant weight (Di Felice at eps 0.45), which cannot
+    lift it;
   - the interaction force on the grains adds up to their buoyancy
-    N V rho_f g (within 10 %: no net drag on a bed at rest).
+    N V rho_f g within 10 % (no net drag on a bed at rest; grains at the
+    walls get less, see grainFluidForce's wetness).
 
     analyse.py CASE
 """
@@ -24,6 +45,13 @@ sys.path.insert(0, os.path.join(here, "..", "couplingTools"))
 sys.path.insert(0, here)
 from caseTools import read_field, time_dirs  # noqa: E402
 import setupCase as sc  # noqa: E402
+
+GRAIN_DISP = 0.1        # max displacement / d
+GRAIN_SPEED = 2e-3      # mean grain speed, m/s
+P_TOL = 0.05            # fitted pressure gradient and floor pressure
+FLUID_SPEED = 1.5e-2    # mean fluid speed, m/s
+FLUID_SPEED_BED = 3e-2  # mean fluid speed in the bed, m/s
+F_TOL = 0.1             # interaction force against buoyancy
 
 
 def main(case):
@@ -47,37 +75,66 @@ def main(case):
 
     xf = read_field(os.path.join(case, n1, "fluid", "positions"))
     pf = read_field(os.path.join(case, n1, "fluid", "p"))
+    uf = np.linalg.norm(read_field(os.path.join(case, n1, "fluid", "U")),
+                        axis=1)
+    ef = read_field(os.path.join(case, n1, "fluid", "eps"))
     level = xf[:, 2].max() + 0.5*sc.DX
+    h = sc.H_SPH
+    fit = ((xf[:, 0] > 2*h) & (xf[:, 0] < sc.L - 2*h)
+           & (xf[:, 1] > 2*h) & (xf[:, 1] < sc.L - 2*h)
+           & (xf[:, 2] > h) & (xf[:, 2] < level - h))
+    A = np.vstack([np.ones(fit.sum()), xf[fit, 2]]).T
+    (p0, slope), _, _, _ = np.linalg.lstsq(A, pf[fit], rcond=None)
+    kRatio = -slope/(sc.RHO0*sc.G)
+    pColumn = sc.RHO0*sc.G*level
+    pRatio = p0/pColumn
     low = xf[:, 2] < 1.0*sc.DX
-    pBottom = pf[low].mean()
-    pColumn = sc.RHO0*sc.G*(level - xf[low, 2].mean())
+    pLowest = pf[low].mean()/(sc.RHO0*sc.G*(level - xf[low, 2].mean()))
+    area = sc.L*sc.L
+    Vg = math.pi/6*d1**3
+    pMixture = pColumn + (sc.RHO_P - sc.RHO0)*sc.G*Vg.sum()/area
+    inBed = ef < 0.9
+    uMean = uf.mean()
+    uBed = uf[inBed].mean() if inBed.any() else 0.0
 
     F = read_field(os.path.join(case, n1, "coupling", "Fint"))
     Fz = F[:, 2].sum()
-    B = len(d1)*sc.RHO0*sc.G*(math.pi/6*(d1**3)).mean()
+    B = sc.RHO0*sc.G*Vg.sum()
 
-    print("grains: max displacement %.3g d, mean speed %.3g m/s" %
-          (disp.max()/sc.D, speed))
-    print("fluid: level %.4f m, bottom pressure %.1f Pa, column %.1f Pa"
-          " (%+.1f %%)" % (level, pBottom, pColumn,
-                            100*(pBottom/pColumn - 1)))
+    print("t = %g s: grains max displacement %.3g d (mean %.2g d), mean"
+          " speed %.3g m/s" % (t1, disp.max()/sc.D, disp.mean()/sc.D, speed))
+    print("fluid: level %.4f m, pressure fit (%d particles): gradient %.3f"
+          " rho_f g, floor %.1f Pa = %.3f rho_f g H (mixture column %.3f);"
+          " lowest layer %.2f of its column" % (
+              level, fit.sum(), kRatio, p0, pRatio, pMixture/pColumn,
+              pLowest))
+    print("fluid speed: mean %.3g m/s, in the bed (%d particles, eps < 0.9)"
+          " %.3g m/s, max %.3g m/s" % (uMean, inBed.sum(), uBed, uf.max()))
     print("interaction force on the bed %.4e N, buoyancy %.4e N (%+.1f %%)"
           % (Fz, B, 100*(Fz/B - 1)))
 
     ok = True
-    if disp.max() > 0.1*sc.D or speed > 2e-3:
+    if disp.max() > GRAIN_DISP*sc.D or speed > GRAIN_SPEED:
         print("FAIL the bed moved")
         ok = False
-    if abs(pBottom/pColumn - 1) > 0.1:
-        print("FAIL bottom pressure off the column by more than 10 %")
+    if abs(kRatio - 1) > P_TOL or abs(pRatio - 1) > P_TOL:
+        print("FAIL pore pressure off the water column by more than %g %%"
+              % (100*P_TOL))
         ok = False
-    if abs(Fz/B - 1) > 0.1:
-        print("FAIL interaction force off the buoyancy by more than 10 %")
+    if uMean > FLUID_SPEED or uBed > FLUID_SPEED_BED:
+        print("FAIL the fluid is not at rest")
+        ok = False
+    if abs(Fz/B - 1) > F_TOL:
+        print("FAIL interaction force off the buoyancy by more than %g %%"
+              % (100*F_TOL))
         ok = False
     if ok:
-        print("PASS bed at rest, bottom pressure = column within %.1f %%,"
-              " force on the bed = buoyancy within %.1f %%"
-              % (100*abs(pBottom/pColumn - 1), 100*abs(Fz/B - 1)))
+        print("PASS bed at rest (max displacement %.2g d), pore pressure ="
+              " water column (gradient %+.1f %%, floor %+.1f %%), fluid mean"
+              " speed %.2g m/s (bed %.2g), force on the bed = buoyancy"
+              " within %.1f %%"
+              % (disp.max()/sc.D, 100*(kRatio - 1), 100*(pRatio - 1),
+                 uMean, uBed, 100*abs(Fz/B - 1)))
         return 0
     return 1
 

@@ -11,15 +11,16 @@
         mixture in equilibrium: on a lattice of spacing dx through bed and
         water, each fluid particle gets the fluid fraction of the grains in
         its kernel, eps_a = max(1 - sum_i V_i W_ai, 0.3) (the coupling's own
-        formula, written out here independently), mass eps_a rho0 dx^3 and
-        the superficial density eps_a rho(p) of the hydrostatic pressure
-        p = rho0 g (H - z).
+        formula), mass eps_a rho0 dx^3 and the superficial density
+        eps_a rho(p) of the hydrostatic pressure p = rho0 g (H - z): the
+        fluid's option initialFluid { fluidFractionFromGrains true; }
+        (environment PRESSURE_GRADIENT picks the sphProperties
+        pressureGradient, default fluidDensity).
 """
 import math
 import os
 import sys
 
-import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "couplingTools"))
@@ -38,8 +39,9 @@ RHO0 = 1000.0
 C = 10.0                # speed of sound (maxVelocity 1)
 G = 9.81
 EPS_MIN = 0.3
-T_BED = 0.25            # pouring and settling of the dry bed
-T_WET = 0.2             # coupled run
+PRESSURE = os.environ.get("PRESSURE_GRADIENT", "fluidDensity")
+T_BED = 0.45           # pouring and settling of the dry bed (at rest by 0.35 s)
+T_WET = 0.12           # coupled run
 T_SETTLE = 0.1          # of which the fluid is damped
 
 
@@ -113,13 +115,6 @@ def bed(case):
     common(case, T_BED, T_BED, True)
 
 
-def W(r, h):
-    q = r/h
-    a = 1/(math.pi*h**3)
-    return a*np.where(q < 1, 1 - 1.5*q**2 + 0.75*q**3,
-                      np.where(q < 2, 0.25*(2 - q)**3, 0.0))
-
-
 def fluid(case, bedCase):
     t, name = [tn for tn in time_dirs(bedCase)
                if os.path.isdir(os.path.join(bedCase, tn[1], "grains"))][-1]
@@ -142,31 +137,10 @@ def fluid(case, bedCase):
     for f in ("U", "omega"):
         write_dict(os.path.join(g0, f), vec0, cls="vectorField")
 
-    # Fluid lattice through bed and water
-    k = (np.arange(NX) + 0.5)*DX
-    kz = (np.arange(NZ) + 0.5)*DX
-    X, Y, Z = np.meshgrid(k, k, kz, indexing="ij")
-    xf = np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
-    Vg = math.pi/6*dg**3
-    solid = np.zeros(len(xf))
-    for a0 in range(0, len(xf), 256):
-        r = np.linalg.norm(xf[a0:a0 + 256, None, :] - xg[None, :, :], axis=2)
-        solid[a0:a0 + 256] = (W(r, H_SPH)*Vg[None, :]).sum(axis=1)
-    eps = np.maximum(1 - solid, EPS_MIN)
-    p = RHO0*G*(H - xf[:, 2])
-    rho = eps*RHO0*(1 + p/(RHO0*C**2))     # gamma = 1
-    mass = eps*RHO0*DX**3
-
-    f0 = c("0", "fluid")
-    n = len(xf)
-    write_dict(os.path.join(f0, "positions"), "%d\n(\n%s)\n" % (n, "".join(
-        "(%.17g %.17g %.17g)\n" % tuple(x) for x in xf)), cls="vectorField")
-    write_dict(os.path.join(f0, "U"), "%d\n(\n%s)\n" % (n, "(0 0 0)\n"*n),
-               cls="vectorField")
-    for nm, v in (("rho", rho), ("mass", mass), ("eps", eps)):
-        write_dict(os.path.join(f0, nm), "%d\n(\n%s)\n" % (n, "".join(
-            "%.17g\n" % s for s in v)), cls="scalarField")
-
+    # Fluid lattice through bed and water, scaled by the grains' fluid
+    # fraction at the start (initialFluid fluidFractionFromGrains): uniform
+    # volume V = dx^3, m_a = eps_a rho0 dx^3, rhoBar_a = eps_a rho(p) with
+    # the pure-fluid hydrostatic p = rho0 g (H - z)
     write_dict(c("constant", "sphProperties"), """\
 kernel          cubicSpline;
 dx              %.15g;
@@ -177,18 +151,28 @@ gamma           1;
 c               %g;
 xsph            0.5;
 wallForce       { D %g; }
-// The hand-made mixture is an equilibrium of the continuous equations,
-// not of their SPH discretisation (the pressure term has errors where eps
-// changes over a kernel, at the top of the bed and the walls): it relaxes
-// with the fluid damped first, as the paper lets its mixtures settle
+pressureGradient %s;
+initialFluid
+{
+    fluidFractionFromGrains true;
+    water
+    {
+        type        box;
+        min         (0 0 0);
+        max         (%.15g %.15g %.15g);
+        hydrostatic true;
+    }
+}
+// Let the start relax with the fluid damped first, as the paper lets its
+// mixtures settle; the check is on the undamped rest of the run
 damping         { endTime %g; timeScale 0.01; }
-""" % (DX, RHO0, C, 5*G*H, T_SETTLE))
+""" % (DX, RHO0, C, 5*G*H, PRESSURE, L, L, H, T_SETTLE))
     write_dict(c("constant", "couplingProperties"), """\
 dragModel       diFelice;
 epsMin          %g;
 """ % EPS_MIN)
-    print("bed of %d grains (top %.4f m), %d fluid particles, eps %.3f..%.3f"
-          % (ng, xg[:, 2].max() + 0.5*D, n, eps.min(), eps.max()))
+    print("bed of %d grains (top %.4f m), fluid lattice %d x %d x %d"
+          % (ng, xg[:, 2].max() + 0.5*D, NX, NX, NZ))
 
 
 if __name__ == "__main__":

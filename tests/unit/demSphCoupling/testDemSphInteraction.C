@@ -235,6 +235,78 @@ TEST(demSphInteraction, fluidFractionOfALatticeOfGrains)
 }
 
 
+TEST(demSphInteraction, fluidFractionGradientMatchesFiniteDifferences)
+{
+    // grad eps_a = -sum_i V_i grad_a W_ai (the fluid's fluidDensity
+    // continuity and its drift of eps use it) against central differences
+    // of eps_a over the fluid position, floor not reached
+    dragModels::diFelice drag(dragDict("diFelice"));
+    grainFluidForce force(drag, 1000, 1e-6, vector::zero);
+    const scalar h = 0.004, d = 0.003;
+    testCubicSpline kernel(h);
+
+    Random rnd(7);
+    pointField xg(40);
+    forAll(xg, i)
+    {
+        xg[i] = 0.012*point(rnd.sample01<scalar>(), rnd.sample01<scalar>(),
+            rnd.sample01<scalar>());
+    }
+    const scalarField dg(xg.size(), d);
+    const vectorField Ug(xg.size(), Zero);
+    vectorField Fg(xg.size(), Zero);
+
+    pointField xf(20);
+    forAll(xf, a)
+    {
+        xf[a] = point(0.002, 0.002, 0.002)
+          + 0.008*point(rnd.sample01<scalar>(), rnd.sample01<scalar>(),
+                rnd.sample01<scalar>());
+    }
+    const scalarField Vf(xf.size(), pow3(h/1.3));
+    const vectorField Uf(xf.size(), Zero);
+    scalarField eps(xf.size());
+    vectorField f(xf.size());
+    vectorField gradEps(xf.size());
+
+    demSphInteraction exchange;
+    auto epsAt = [&](const pointField& pts)
+    {
+        exchange.compute
+        (
+            kernel, 0.01, force, pts, Vf, Uf, xg, dg, Ug, eps, f, Fg
+        );
+        return scalarField(eps);
+    };
+
+    epsAt(xf);
+    exchange.fluidFractionGradient(kernel, 0.01, xf, xg, eps, gradEps);
+    const vectorField g0(gradEps);
+
+    const scalar delta = 1e-7;
+    label nChecked = 0;
+    for (direction c = 0; c < 3; ++c)
+    {
+        pointField xp(xf), xm(xf);
+        forAll(xf, a)
+        {
+            xp[a][c] += delta;
+            xm[a][c] -= delta;
+        }
+        const scalarField ep(epsAt(xp)), em(epsAt(xm));
+        forAll(xf, a)
+        {
+            const scalar fd = (ep[a] - em[a])/(2*delta);
+            EXPECT_NEAR(g0[a][c], fd, 1e-5*(1 + mag(g0[a])))
+                << "particle " << a << " component " << label(c);
+            ++nChecked;
+        }
+    }
+    EXPECT_EQ(nChecked, 60);
+    EXPECT_GT(max(mag(g0)), 10.0);
+}
+
+
 TEST(demSphInteraction, shepardInterpolationIsExactForUniformFields)
 {
     dragModels::diFelice drag(dragDict("diFelice"));

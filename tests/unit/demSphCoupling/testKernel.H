@@ -66,6 +66,22 @@ struct testCubicSpline
         }
         return 0;
     }
+
+    //- (dW/dr)/r
+    scalar F(const scalar r) const
+    {
+        const scalar q = r/h;
+        const scalar a = 1/(constant::mathematical::pi*h*h*h*h);
+        if (q < 1)
+        {
+            return a*(-3 + 2.25*q)/h;
+        }
+        if (q < 2)
+        {
+            return -a*0.75*(2 - q)*(2 - q)/max(r, 1e-12*h);
+        }
+        return 0;
+    }
 };
 
 }
