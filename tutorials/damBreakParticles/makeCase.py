@@ -7,19 +7,24 @@ as set up in Markauskas, Kruggel-Emden & Scherer):
     width and above the tank); the smaller section is 5 x 10 cm;
   - 200 g of glass beads d = 2.7 mm (7762 spheres), water rho0 = 1000,
     mu = 0.001, h = 5.4 mm, spacing h/1.3 = 4.154 mm: 12 x 24 lattice
-    points across the section, 20 layers = 5760 SPH particles (the paper
-    quotes 5870; its lattice is not given).
+    points across the section, 24 layers from the floor (6912 SPH
+    particles through bed and water, their masses times the fluid fraction:
+    415 cm3 of water, the paper's 5870 particles would be 421 cm3).
 
-Two cases are written:
-  settle/   beads poured into the section with the water on top of them,
-            gate closed; everything settles under gravity, the fluid damped;
+Three cases are written:
+  pour/     the beads poured dry into the section (DEM only), gate closed;
+  settle/   the poured bed (copied to 0/ at rest by Allrun) with the water on
+            a lattice through it and above, scaled by the beads' fluid
+            fraction (a mixture at rest); fluid damped, then free;
   .         the dam break: starts from settle's last state (copied to 0/ by
             Allrun), the gate rises at 0.68 m/s (linearMotion).
 
     makeCase.py          (run from this folder; Allrun calls it)
+    makeCase.py -grainsAtRest pour/<time>/grains settle/0/grains
 """
 import math
 import os
+import re
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
 | =========                 |                                                 |
@@ -92,10 +97,11 @@ D = 0.0027
 RHO_P = 2500.0
 N_BEADS = 7762
 M_BEAD = RHO_P*math.pi/6*D**3
-LAYERS = 20
+LAYERS = 24                 # water lattice from the floor: level 9.97 cm
 BED_TOP = 0.058             # top of the pouring region of the beads
-WATER_BOTTOM = 0.060
-T_SETTLE = 0.4
+T_POUR = 0.4                # dry pour of the beads (DEM only)
+T_SETTLE = 0.15             # the mixture at rest, of which damped:
+T_DAMP = 0.1
 T_BREAK = 0.3
 GATE_SPEED = 0.68
 G = 9.81
@@ -147,23 +153,28 @@ epsMin          0.3;
 def sph(case, settle):
     nx = int(round(GATE_X/DX))
     ny = int(round(TANK[1]/DX))
-    top = WATER_BOTTOM + (LAYERS + 0.25)*DX
+    top = (LAYERS + 0.25)*DX
     initial = """
-// Water on top of the poured beads, in the smaller section
+// Water on a lattice through the poured bed and above it, in the smaller
+// section: each particle's mass and density times the beads' fluid
+// fraction at the start (a mixture at rest: uniform volume dx^3, the
+// pure-water hydrostatic pressure in the pores)
 initialFluid
 {
+    fluidFractionFromGrains true;
     water
     {
         type        box;
-        min         (0 0 %.10g);
+        min         (0 0 0);
         max         (%.10g %.10g %.10g);
+        hydrostatic true;
     }
 }
-""" % (WATER_BOTTOM, (nx + 0.25)*DX, (ny + 0.25)*DX, top)
+""" % ((nx + 0.25)*DX, (ny + 0.25)*DX, top)
     damping = """
-// Settling: the fluid's velocity relaxes until the dam break starts
-damping         { endTime %g; timeScale 0.02; }
-""" % (T_SETTLE - 0.1)
+// Settling: the fluid's velocity relaxes, then runs free
+damping         { endTime %g; timeScale 0.01; }
+""" % T_DAMP
     write_dict(os.path.join(case, "constant", "sphProperties"), """\
 kernel          cubicSpline;
 dx              %.10g;       // h/1.3
@@ -174,6 +185,7 @@ gamma           1;              // as the paper (Gao & Herbst, Morris)
 maxVelocity     1.5;            // c = 15 m/s
 xsph            0.5;
 wallForce       { D %g; }       // 5 g H
+pressureGradient fluidDensity;  // consistent for eps < 1 (see sphCloud.H)
 %s%s""" % (DX, 5*G*0.1, damping if settle else "", initial if settle else ""))
 
 
@@ -261,15 +273,51 @@ FRONTS = """\
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
+    pour = os.path.join(here, "pour")
     settle = os.path.join(here, "settle")
+    # pour/: the beads alone (no sphProperties, no coupling)
+    geometry(pour)
+    common(pour, T_POUR, T_POUR, "")
+    os.remove(os.path.join(pour, "constant", "couplingProperties"))
+    dem(pour, True)
+    walls(pour, False)
     for case, s in ((settle, True), (here, False)):
         geometry(case)
         common(case, T_SETTLE if s else T_BREAK, 0.05 if s else 0.02,
                "" if s else FRONTS)
         sph(case, s)
-        dem(case, s)
+        dem(case, False)
         walls(case, not s)
 
 
+def grains_at_rest(src, dst):
+    """Copy the grains' restart fields of the time folder src to dst (a
+    0/grains folder) with zero velocities and spins: the start of a mixture
+    at rest (contact springs restart from zero)"""
+    os.makedirs(dst, exist_ok=True)
+    loc = os.path.basename(os.path.dirname(os.path.abspath(src + "/")))
+    n = None
+    for f in sorted(os.listdir(src)):
+        with open(os.path.join(src, f)) as fi:
+            text = fi.read()
+        text = text.replace('"%s/grains"' % loc, '"0/grains"')
+        with open(os.path.join(dst, f), "w") as fo:
+            fo.write(text)
+        if f == "d":
+            # the count: "N{d}" (uniform) or "N (...)", after the header
+            body = text[text.index("}") + 1:]
+            n = int(re.search(r"^\s*(\d+)\s*[{(]?", body, re.M).group(1))
+    for f in ("U", "omega"):
+        write_dict(os.path.join(dst, f), "%d\n(\n%s)\n" % (n, "(0 0 0)\n"*n),
+                   cls="vectorField")
+    for f in os.listdir(dst):
+        if f not in ("positions", "d", "rho", "species", "id", "U", "omega"):
+            os.remove(os.path.join(dst, f))
+
+
 if __name__ == "__main__":
-    main()
+    import sys
+    if len(sys.argv) == 4 and sys.argv[1] == "-grainsAtRest":
+        grains_at_rest(sys.argv[2], sys.argv[3])
+    else:
+        main()
