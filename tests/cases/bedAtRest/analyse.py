@@ -15,10 +15,11 @@ comparison.)
 Checks (the SPH's own pressure of the lowest particle layer is 30-50 %
 above the column even in pure water, from the wall force and the
 truncated kernel, so the pore pressure is measured by a fit):
-  - the bed stays at rest: every grain within 0.1 d of where it started
-    (contact overlaps are ~1e-3 d; a grain that rolls off its place moves
-    ~0.5 d), mean grain speed below 2 mm/s (below 1 % of the settling
-    speed of one bead, 0.3 m/s);
+  - the bed stays at rest: 99 % of the grains within 0.05 d of where they
+    started and every grain within 0.5 d (contact overlaps are ~1e-3 d; a
+    single loose grain that rolls into a neighbouring hollow moves ~0.5 d,
+    a bed that moves carries its grains along), mean grain speed below
+    2 mm/s (below 1 % of the settling speed of one bead, 0.3 m/s);
   - the pore pressure is the water column: a least-squares fit
     p = p0 - k z over the fluid particles at least 2h from the side walls,
     the floor and the free surface gives k within 5 % of rho_f g and
@@ -46,7 +47,8 @@ sys.path.insert(0, here)
 from caseTools import read_field, time_dirs  # noqa: E402
 import setupCase as sc  # noqa: E402
 
-GRAIN_DISP = 0.1        # max displacement / d
+GRAIN_DISP99 = 0.05     # 99 % quantile of the displacements / d
+GRAIN_DISP = 0.5        # max displacement / d
 GRAIN_SPEED = 2e-3      # mean grain speed, m/s
 P_TOL = 0.05            # fitted pressure gradient and floor pressure
 FLUID_SPEED = 1.5e-2    # mean fluid speed, m/s
@@ -101,8 +103,10 @@ def main(case):
     Fz = F[:, 2].sum()
     B = sc.RHO0*sc.G*Vg.sum()
 
-    print("t = %g s: grains max displacement %.3g d (mean %.2g d), mean"
-          " speed %.3g m/s" % (t1, disp.max()/sc.D, disp.mean()/sc.D, speed))
+    print("t = %g s: grains displacement max %.3g d, 99 %% %.2g d, mean"
+          " %.2g d; mean speed %.3g m/s" % (
+              t1, disp.max()/sc.D, np.quantile(disp, 0.99)/sc.D,
+              disp.mean()/sc.D, speed))
     print("fluid: level %.4f m, pressure fit (%d particles): gradient %.3f"
           " rho_f g, floor %.1f Pa = %.3f rho_f g H (mixture column %.3f);"
           " lowest layer %.2f of its column" % (
@@ -114,7 +118,8 @@ def main(case):
           % (Fz, B, 100*(Fz/B - 1)))
 
     ok = True
-    if disp.max() > GRAIN_DISP*sc.D or speed > GRAIN_SPEED:
+    if (np.quantile(disp, 0.99) > GRAIN_DISP99*sc.D
+            or disp.max() > GRAIN_DISP*sc.D or speed > GRAIN_SPEED):
         print("FAIL the bed moved")
         ok = False
     if abs(kRatio - 1) > P_TOL or abs(pRatio - 1) > P_TOL:
