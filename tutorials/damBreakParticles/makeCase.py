@@ -100,8 +100,8 @@ M_BEAD = RHO_P*math.pi/6*D**3
 LAYERS = 24                 # water lattice from the floor: level 9.97 cm
 BED_TOP = 0.058             # top of the pouring region of the beads
 T_POUR = 0.4                # dry pour of the beads (DEM only)
-T_SETTLE = 0.15             # the mixture at rest, of which damped:
-T_DAMP = 0.1
+T_SETTLE = 0.15             # the mixture at rest, damped throughout (the
+T_DAMP = T_SETTLE           # SPH alone grows noise at rest once undamped)
 T_BREAK = 0.3
 GATE_SPEED = 0.68
 G = 9.81
@@ -172,7 +172,7 @@ initialFluid
 }
 """ % ((nx + 0.25)*DX, (ny + 0.25)*DX, top)
     damping = """
-// Settling: the fluid's velocity relaxes, then runs free
+// Settling: the fluid's velocity relaxes until the dam break starts
 damping         { endTime %g; timeScale 0.01; }
 """ % T_DAMP
     write_dict(os.path.join(case, "constant", "sphProperties"), """\
