@@ -748,9 +748,7 @@ void Foam::sphCloud::addWallForces()
                 f += wallForce_.f(c.distance)*c.normal;
             }
             wallClear_[i] = dMin;
-            // fluidDensity form: the wall holds the pressure of the
-            // mixture, an acceleration 1/eps like the pressure term's
-            dUdtNew_[i] += pressureFluidDensity_ ? f/eps_[i] : f;
+            dUdtNew_[i] += f;
         }
     }
 }

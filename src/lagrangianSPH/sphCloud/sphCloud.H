@@ -57,7 +57,7 @@ Description
         D rhoBar_a/Dt = eps_a sum_b m_b/eps_b u_ab . grad_a W_ab
                         + rho_a (u_a + xsph_a) . grad eps_a
         eps_a drifts with the particle, eps_a += grad eps_a . dr_a, between
-        the coupling's updates; the wall force is divided by eps_a
+        the coupling's updates
     \endverbatim
     rho = rhoBar/eps is the fluid's own density, m/eps = rho V (V = m/rhoBar
     the volume a particle occupies), grad eps_a = -sum_i V_i grad_a W_ai
@@ -87,10 +87,6 @@ Description
         (m_a/eps_a) e(rho_a) conserved up to the slow change of m/eps).
         The grains' motion still compresses the fluid (eps changes at a
         fixed point at each coupling update, rhoBar does not).
-    The wall force (Monaghan's, an acceleration) balances the pressure of
-    the truncated kernel next to a wall, which the 1/eps_a of the pressure
-    term raises: divided by eps_a too, the fluid keeps the stand-off
-    distance of pure water next to the wall inside a bed.
     A mixture at rest needs V = m/rhoBar uniform: a lattice of spacing dx
     with m_a = eps_a rho0 dx^3 and rhoBar_a = eps_a rho(p), p the water
     column (initialFluid fluidFractionFromGrains).
