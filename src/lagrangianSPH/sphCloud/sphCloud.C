@@ -130,6 +130,29 @@ void Foam::sphCloud::readParameters()
 
     kernel_ = sphKernel::New(dict, h_);
 
+    // Pressure term (see the header)
+    {
+        const word form
+        (
+            dict.lookupOrDefault<word>("pressureGradient", "fluidDensity")
+        );
+        if (form == "fluidDensity")
+        {
+            pressureFluidDensity_ = true;
+        }
+        else if (form == "superficialDensity")
+        {
+            pressureFluidDensity_ = false;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict)
+                << "unknown pressureGradient " << form
+                << ", valid forms: (fluidDensity superficialDensity)"
+                << exit(FatalIOError);
+        }
+    }
+
     // Density diffusion: none (default) or molteniColagrossi
     {
         const dictionary ddDict(dict.subOrEmptyDict("densityDiffusion"));
@@ -306,6 +329,8 @@ void Foam::sphCloud::createInitialFluid()
             << exit(FatalIOError);
     }
     const dictionary& fluidDict = dict_.subDict("initialFluid");
+    initialFluidFractionPending_ =
+        fluidDict.lookupOrDefault<Switch>("fluidFractionFromGrains", false);
 
     DynamicList<point> pts;
     DynamicList<vector> Us;
@@ -426,6 +451,7 @@ void Foam::sphCloud::createInitialFluid()
     mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
     eps_.setSize(n, 1);
     fInt_.setSize(n, Zero);
+    gradEps_.setSize(n, Zero);
     p_.setSize(n);
     forAll(p_, i)
     {
@@ -461,6 +487,7 @@ void Foam::sphCloud::resizePairData(const label n)
     suz_.setSize(np);
     sInvRho_.setSize(np);
     sP_.setSize(np);
+    sInvEps_.setSize(np);
     if (deltaSPH_ > 0)
     {
         sRhoI_.setSize(np);
@@ -473,6 +500,7 @@ void Foam::sphCloud::resizePairData(const label n)
         sux_[i] = suy_[i] = suz_[i] = 0;
         sInvRho_[i] = 1;
         sP_[i] = 0;
+        sInvEps_[i] = 1;
         if (deltaSPH_ > 0)
         {
             sRhoI_[i] = 1;
@@ -540,6 +568,7 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     permute(mass_, n);
     permute(eps_, n);
     permute(fInt_, n);
+    permute(gradEps_, n);
     permute(dUdt_, n);
     permute(drhodt_, n);
     permute(dxsph_, n);
@@ -698,9 +727,20 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
 
         const scalar r = rho_[i];
         sInvRho_[i] = 1/r;
+        // 1/eps of the fluidDensity form's pair terms
+        sInvEps_[i] = pressureFluidDensity_ ? 1/eps_[i] : 1;
         if (forces)
         {
-            sP_[i] = eos_.p(r, eps_[i])/(r*r);
+            // Terms of sphPairTerms::pressure
+            if (pressureFluidDensity_)
+            {
+                const scalar e = eps_[i];
+                sP_[i] = eos_.p(r, e)*e/(r*r);
+            }
+            else
+            {
+                sP_[i] = eos_.p(r, eps_[i])/(r*r);
+            }
         }
         else if (diffusion)
         {
@@ -1055,6 +1095,8 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     domain_(),
     hasDomain_(false),
     profiling_(false),
+    pressureFluidDensity_(true),
+    initialFluidFractionPending_(false),
     pairBegin_(),
     pairWindowEnd_(),
     pairAcc_(),
@@ -1113,7 +1155,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
             runTime, name(), wordList(1, "water"), zones_.slotNames()
         )
     );
-    if (!ledger_->restarted())
+    if (!ledger_->restarted() && !initialFluidFractionPending_)
     {
         forAll(mass_, i)
         {
@@ -1148,7 +1190,9 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
         << "    wall force ";
     wallForce_->writeInfo(Info);
     Info<< ", density diffusion "
-        << (deltaSPH_ > 0 ? "molteniColagrossi" : "none");
+        << (deltaSPH_ > 0 ? "molteniColagrossi" : "none")
+        << ", pressure gradient "
+        << (pressureFluidDensity_ ? "fluidDensity" : "superficialDensity");
     if (hasDomain_)
     {
         Info<< ", domain " << domain_;
@@ -1269,6 +1313,31 @@ void Foam::sphCloud::updateRates()
 }
 
 
+void Foam::sphCloud::setInitialFluidFraction(const scalarField& eps)
+{
+    if (!initialFluidFractionPending_ || eps.size() != size())
+    {
+        FatalErrorInFunction
+            << "no initial fluid waiting for its fluid fraction, or "
+            << eps.size() << " values for " << size() << " particles"
+            << exit(FatalError);
+    }
+
+    // Same volume m/rhoBar, fluid density rhoBar/eps unchanged
+    forAll(mass_, i)
+    {
+        mass_[i] *= eps[i];
+        rho_[i] *= eps[i];
+        eps_[i] = eps[i];
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+        ledger_->recordInitial(0, mass_[i]);
+    }
+    initialFluidFractionPending_ = false;
+
+    updateRates();
+}
+
+
 void Foam::sphCloud::injectFeed()
 {
     if (feeds_.empty())
@@ -1308,6 +1377,7 @@ void Foam::sphCloud::injectFeed()
     mass_.setSize(n);
     eps_.setSize(n);
     fInt_.setSize(n);
+    gradEps_.setSize(n);
     for (label k = 0; k < nNew; ++k)
     {
         const label i = n0 + k;
@@ -1319,6 +1389,7 @@ void Foam::sphCloud::injectFeed()
         p_[i] = eos_.p(rho_[i], eps_[i]);
         mass_[i] = m;
         fInt_[i] = Zero;
+        gradEps_[i] = Zero;
         ledger_->recordFed(0, m);
     }
 
@@ -1346,6 +1417,13 @@ void Foam::sphCloud::evolve()
 
     // Half kick and half drift
     const double t0 = now();
+    if (initialFluidFractionPending_)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "initialFluid fluidFractionFromGrains needs the DEM-SPH"
+            << " coupling (constant/couplingProperties) to set it"
+            << exit(FatalIOError);
+    }
     const double c0 = cpuNow();
     checkStart();
     const scalar wallDisp = wallDisplacement();
@@ -1359,6 +1437,10 @@ void Foam::sphCloud::evolve()
         U_[i] += dtHalf*dUdt_[i];
         const vector d(dtHalf*(U_[i] + dxsph_[i]));
         positions_[i] += d;
+        if (pressureFluidDensity_)
+        {
+            driftEps(i, d);
+        }
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);
@@ -1398,6 +1480,10 @@ void Foam::sphCloud::evolve()
         rho_[i] += dt*drhodt_[i];
         const vector d(dtHalf*(U_[i] + dxsphNew_[i]));
         positions_[i] += d;
+        if (pressureFluidDensity_)
+        {
+            driftEps(i, d);
+        }
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);

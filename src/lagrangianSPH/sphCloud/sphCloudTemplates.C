@@ -106,6 +106,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar* __restrict__ rho = rho_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
     const scalar* __restrict__ m = mass_.cdata();
+    const scalar* __restrict__ invEps = sInvEps_.cdata();
     const scalar* __restrict__ rhoI = DensityDiffusion ? sRhoI_.cdata() : rho;
 
     // Accumulators: continuity, XSPH x y z (, diffusion)
@@ -133,6 +134,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             const scalar rhoi = rho[i];
             const scalar rhoIi = rhoI[i];
             const scalar mi = m[i];
+            const scalar invEpsi = invEps[i];
             const scalar vi = DensityDiffusion ? mi*invRho[i] : 0;
 
             scalar sumR = 0, sumD = 0, vx = 0, vy = 0, vz = 0;
@@ -170,8 +172,8 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 
                         const scalar cr =
                             continuity(f, uxab*dx + uyab*dy + uzab*dz);
-                        lR += mj*cr;
-                        aR[j - off] += mi*cr;
+                        lR += mj*invEps[j]*cr;
+                        aR[j - off] += mi*invEpsi*cr;
 
                         const scalar xc = xsph(w, rhoi, rho[j]);
                         lVx -= mj*xc*uxab;
@@ -216,14 +218,26 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
     for (label i = 0; i < n; ++i)
     {
-        const scalar sumR = pairSum(nT, 0, i);
+        dxsphNew_[i] =
+            xsphEps
+           *vector(pairSum(nT, 1, i), pairSum(nT, 2, i), pairSum(nT, 3, i));
+
+        scalar sumR = pairSum(nT, 0, i);
+        if (pressureFluidDensity_)
+        {
+            // eps_a sum_b m_b/eps_b u_ab . grad W + rho_a dr_a/dt . grad eps_a:
+            // the fluid density rhoBar/eps changes with the fluid's own
+            // compression and with the grains' motion (eps at a fixed point),
+            // not with the particle's drift through the eps field (the
+            // packed velocities of this sweep)
+            const scalar e = eps_[i];
+            const vector drdt(vector(sux_[i], suy_[i], suz_[i]) + dxsphNew_[i]);
+            sumR = e*sumR + (rho_[i]/e)*(drdt & gradEps_[i]);
+        }
         drhodt_[i] =
             DensityDiffusion
           ? sumR + ddCoeff*eps_[i]*pairSum(nT, 4, i)
           : sumR;
-        dxsphNew_[i] =
-            xsphEps
-           *vector(pairSum(nT, 1, i), pairSum(nT, 2, i), pairSum(nT, 3, i));
     }
 }
 
@@ -249,6 +263,7 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     const scalar* __restrict__ invRho = sInvRho_.cdata();
     const scalar* __restrict__ P = sP_.cdata();
     const scalar* __restrict__ m = mass_.cdata();
+    const scalar* __restrict__ invEps = sInvEps_.cdata();
 
     const label nT = setupPairWindows(R, 3);
 
@@ -271,6 +286,7 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
             const scalar invRhoi = invRho[i];
             const scalar Pi = P[i];
             const scalar mi = m[i];
+            const scalar invEpsi = invEps[i];
 
             scalar ax = 0, ay = 0, az = 0;
 
@@ -300,7 +316,8 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                         scalar w, f;
                         kernel.evaluate(r2, w, f);
 
-                        const scalar pc = pressure(f, Pi, P[j]);
+                        const scalar pc =
+                            pressure(f, Pi, invEpsi, P[j], invEps[j]);
                         const scalar vc =
                             viscous(f, r2, nu, invRhoi, invRho[j], eta2);
 

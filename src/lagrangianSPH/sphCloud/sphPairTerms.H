@@ -56,7 +56,8 @@ namespace Foam
 namespace sphPairTerms
 {
 
-//- Continuity: u_ab . grad_a W_ab (times m_b for a, m_a for b)
+//- Continuity: u_ab . grad_a W_ab (times m_b iE_b for a, m_a iE_a for b,
+//  iE = 1/eps in the fluidDensity form, else 1)
 inline scalar continuity(const scalar F, const scalar uabDotRab)
 {
     return F*uabDotRab;
@@ -70,11 +71,21 @@ inline scalar xsph(const scalar W, const scalar rhoa, const scalar rhob)
 }
 
 
-//- Pressure: -(p_a/rho_a^2 + p_b/rho_b^2) F; Pa, Pb are the per-particle
-//  pressure terms p/rho^2 (sphCloud::pack)
-inline scalar pressure(const scalar F, const scalar Pa, const scalar Pb)
+//- Pressure: -(P_a iE_b + P_b iE_a) F with the per-particle terms of
+//  sphCloud::pack: P = p/rhoBar^2, iE = 1 (the paper's superficialDensity
+//  form: -(p_a/rhoBar_a^2 + p_b/rhoBar_b^2) F) or P = p eps/rhoBar^2,
+//  iE = 1/eps (fluidDensity form: -(p_a/rho_a^2 + p_b/rho_b^2)
+//  F/(eps_a eps_b), rho = rhoBar/eps); symmetric in a and b either way
+inline scalar pressure
+(
+    const scalar F,
+    const scalar Pa,
+    const scalar iEa,
+    const scalar Pb,
+    const scalar iEb
+)
 {
-    return -(Pa + Pb)*F;
+    return -(Pa*iEb + Pb*iEa)*F;
 }
 
 
