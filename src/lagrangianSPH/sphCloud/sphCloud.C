@@ -27,6 +27,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "checkKeywords.H"
 #include "cubicSpline.H"
 #include "wendlandC2.H"
 #include "particleRegion.H"
@@ -156,6 +157,12 @@ void Foam::sphCloud::readParameters()
     // Density diffusion: none (default) or molteniColagrossi
     {
         const dictionary ddDict(dict.subOrEmptyDict("densityDiffusion"));
+        checkKeywords
+        (
+            ddDict,
+            "densityDiffusion",
+            wordList({"type", "delta", "hydrostaticCorrection"})
+        );
         const word ddType(ddDict.lookupOrDefault<word>("type", "none"));
         if (ddType == "none")
         {
@@ -185,6 +192,10 @@ void Foam::sphCloud::readParameters()
     // Time-step criteria
     {
         const dictionary tsDict(dict.subOrEmptyDict("timeStep"));
+        checkKeywords
+        (
+            tsDict, "timeStep", wordList({"CFL", "viscous", "force"})
+        );
         cflCoeff_ = tsDict.lookupOrDefault<scalar>("CFL", 0.2);
         viscousCoeff_ = tsDict.lookupOrDefault<scalar>("viscous", 0.125);
         forceCoeff_ = tsDict.lookupOrDefault<scalar>("force", 0.25);
@@ -201,6 +212,12 @@ void Foam::sphCloud::readParameters()
     scalar cellFactor = 0.5;
     {
         const dictionary nsDict(dict.subOrEmptyDict("neighbourSearch"));
+        checkKeywords
+        (
+            nsDict,
+            "neighbourSearch",
+            wordList({"skin", "wallSkin", "cellFactor"})
+        );
         skin_ = h_*nsDict.lookupOrDefault<scalar>("skin", 0.2);
         wallSkin_ = h_*nsDict.lookupOrDefault<scalar>("wallSkin", 2);
         cellFactor = nsDict.lookupOrDefault<scalar>("cellFactor", 0.5);
@@ -241,9 +258,17 @@ void Foam::sphCloud::readParameters()
 
     // Density re-initialisation (Colagrossi & Landrini 2003): off unless
     // asked for
-    reinitInterval_ =
-        dict.subOrEmptyDict("densityReinitialisation")
-       .lookupOrDefault<label>("interval", 0);
+    {
+        const dictionary riDict
+        (
+            dict.subOrEmptyDict("densityReinitialisation")
+        );
+        checkKeywords
+        (
+            riDict, "densityReinitialisation", wordList({"interval"})
+        );
+        reinitInterval_ = riDict.lookupOrDefault<label>("interval", 0);
+    }
     if (reinitInterval_ < 0)
     {
         FatalIOErrorInFunction(dict)
@@ -255,6 +280,7 @@ void Foam::sphCloud::readParameters()
     if (dict.found("damping"))
     {
         const dictionary& dDict = dict.subDict("damping");
+        checkKeywords(dDict, "damping", wordList({"endTime", "timeScale"}));
         dampingEnd_ = dDict.get<scalar>("endTime");
         dampingTimeScale_ = dDict.get<scalar>("timeScale");
         if (!(dampingTimeScale_ > 0))
