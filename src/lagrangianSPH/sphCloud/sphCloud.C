@@ -477,7 +477,6 @@ void Foam::sphCloud::createInitialFluid()
     mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
     eps_.setSize(n, 1);
     fInt_.setSize(n, Zero);
-    gradEps_.setSize(n, Zero);
     p_.setSize(n);
     forAll(p_, i)
     {
@@ -594,7 +593,10 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     permute(mass_, n);
     permute(eps_, n);
     permute(fInt_, n);
-    permute(gradEps_, n);
+    if (gradEps_.size())
+    {
+        permute(gradEps_, n);
+    }
     permute(dUdt_, n);
     permute(drhodt_, n);
     permute(dxsph_, n);
@@ -1403,7 +1405,10 @@ void Foam::sphCloud::injectFeed()
     mass_.setSize(n);
     eps_.setSize(n);
     fInt_.setSize(n);
-    gradEps_.setSize(n);
+    if (gradEps_.size())
+    {
+        gradEps_.setSize(n, Zero);
+    }
     for (label k = 0; k < nNew; ++k)
     {
         const label i = n0 + k;
@@ -1415,7 +1420,6 @@ void Foam::sphCloud::injectFeed()
         p_[i] = eos_.p(rho_[i], eps_[i]);
         mass_[i] = m;
         fInt_[i] = Zero;
-        gradEps_[i] = Zero;
         ledger_->recordFed(0, m);
     }
 

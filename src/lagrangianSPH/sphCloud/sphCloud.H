@@ -370,7 +370,8 @@ private:
             //- Interaction forces (set by the coupling)
             vectorField fInt_;
 
-            //- Gradients of the fluid fraction (set by the coupling)
+            //- Gradients of the fluid fraction (set by the coupling; empty
+            //  without one: 24 B a particle that single-phase runs need not)
             vectorField gradEps_;
 
             //- Rates: acceleration of the last force sweep, density rate and
@@ -574,7 +575,10 @@ private:
         //  leapfrog amplifies at a rate of ~ its square times dt/2)
         inline void driftEps(const label i, const vector& d)
         {
-            eps_[i] = min(max(eps_[i] + (gradEps_[i] & d), 0.01), 1.0);
+            if (gradEps_.size())
+            {
+                eps_[i] = min(max(eps_[i] + (gradEps_[i] & d), 0.01), 1.0);
+            }
         }
 
         //- Continuity and XSPH sweep: drhodt_ and dxsphNew_
@@ -705,6 +709,10 @@ public:
             //  evolve() (continuity of the fluidDensity form)
             vectorField& gradEps()
             {
+                if (gradEps_.size() != size())
+                {
+                    gradEps_.setSize(size(), Zero);
+                }
                 return gradEps_;
             }
 

@@ -169,7 +169,6 @@ bool Foam::sphCloud::readRestart()
         eps_.setSize(n, 1);
     }
     fInt_.setSize(n, Zero);
-    gradEps_.setSize(n, Zero);
     p_.setSize(n);
     forAll(p_, i)
     {

@@ -232,7 +232,11 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             // packed velocities of this sweep)
             const scalar e = eps_[i];
             const vector drdt(vector(sux_[i], suy_[i], suz_[i]) + dxsphNew_[i]);
-            sumR = e*sumR + (rho_[i]/e)*(drdt & gradEps_[i]);
+            sumR = e*sumR;
+            if (gradEps_.size())
+            {
+                sumR += (rho_[i]/e)*(drdt & gradEps_[i]);
+            }
         }
         drhodt_[i] =
             DensityDiffusion
