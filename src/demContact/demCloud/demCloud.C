@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "checkKeywords.H"
 #include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
 #include "clockTime.H"
@@ -212,6 +213,7 @@ void Foam::demCloud::readInjectionAndRemoval()
     if (dict_.found("domain"))
     {
         const dictionary& dd = dict_.subDict("domain");
+        checkKeywords(dd, "domain", wordList({"min", "max"}));
         domain_ = boundBox(dd.get<point>("min"), dd.get<point>("max"));
     }
     else

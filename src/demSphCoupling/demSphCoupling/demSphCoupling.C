@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demSphCoupling.H"
+#include "checkKeywords.H"
 #include "sphCloud.H"
 #include "demCloud.H"
 #include "cubicSpline.H"
@@ -158,6 +159,24 @@ Foam::demSphCoupling::demSphCoupling
     nUpdates_(0),
     wallStart_(wallClock())
 {
+    // Every setting here is optional but the drag model: a misspelt one
+    // would be ignored.  Coefficients of any drag model may stay.
+    {
+        DynamicList<word> valid
+        ({
+            "dragModel", "epsMin", "shepardDry", "shepardWet", "writeFields"
+        });
+        const wordList models
+        (
+            dragModel::dictionaryConstructorTablePtr_->sortedToc()
+        );
+        for (const word& model : models)
+        {
+            valid.append(model + "Coeffs");
+        }
+        checkKeywords(dict_, "couplingProperties", valid);
+    }
+
     Info<< "DEM-SPH coupling: drag " << drag_->type()
         << ", epsMin " << epsMin_
         << ", Shepard sum dry/wet " << force_.shepardDry() << "/"

@@ -393,6 +393,44 @@ TEST(contactLaws, unknownModelListsValidChoices)
         demMaterial("x", dictOf("E 1e8; nu 0.2; e 1.5; mu 0.2;")),
         Foam::IOerror
     );
+    // Misspelt optional entries: a material's rho, a pair's mu, a model's
+    // coefficients
+    EXPECT_THROW
+    (
+        demMaterial
+        (
+            "x", dictOf("E 1e8; nu 0.2; e 0.9; mu 0.2; density 2500;")
+        ),
+        Foam::IOerror
+    );
+    {
+        const dictionary dict
+        (
+            dictOf
+            (
+                "normalModel hertz; dampingModel tsuji;"
+                " materials { a { E 1e8; nu 0.2; e 0.9; mu 0.2; } }"
+                " interactions { aa { materials (a a); friction 0.6; } }"
+            )
+        );
+        List<demMaterial> mats(1);
+        mats[0] = demMaterial("a", dict.subDict("materials").subDict("a"));
+        autoPtr<normalContactModel> hertz(normalContactModel::New(dict));
+        autoPtr<dampingModel> tsuji(dampingModel::New(dict));
+        EXPECT_THROW
+        (
+            contactPropertyTable(mats, dict, hertz(), tsuji()),
+            Foam::IOerror
+        );
+    }
+    EXPECT_THROW
+    (
+        tangentialContactModel::New
+        (
+            dictOf("tangentialModel mindlin; mindlinCoeffs { damp off; }")
+        ),
+        Foam::IOerror
+    );
 
     FatalIOError.dontThrowExceptions();
     FatalError.dontThrowExceptions();

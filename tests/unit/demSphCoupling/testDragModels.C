@@ -189,4 +189,38 @@ TEST(dragModels, unknownModelIsAnIOError)
     FatalIOError.dontThrowExceptions();
 }
 
+
+TEST(dragModels, misspeltCoefficientIsAnIOError)
+{
+    // n is optional (default 3.65): "nExp" would otherwise be ignored
+    const dictionary good
+    (
+        IStringStream("dragModel schillerNaumann; schillerNaumannCoeffs"
+            " { n 3.1; }")()
+    );
+    EXPECT_NO_THROW(dragModel::New(good));
+
+    FatalIOError.throwExceptions();
+    try
+    {
+        dragModel::New
+        (
+            dictionary
+            (
+                IStringStream("dragModel schillerNaumann;"
+                    " schillerNaumannCoeffs { nExp 3.1; }")()
+            )
+        );
+        FAIL() << "no error for a misspelt coefficient";
+    }
+    catch (const Foam::IOerror& err)
+    {
+        const std::string msg(err.message());
+        EXPECT_NE(msg.find("nExp"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("schillerNaumannCoeffs"), std::string::npos)
+            << msg;
+    }
+    FatalIOError.dontThrowExceptions();
+}
+
 // ************************************************************************* //

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demInjector.H"
+#include "checkKeywords.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 
@@ -59,6 +60,17 @@ Foam::demInjector::demInjector
     nEvents_(0),
     warned_(false)
 {
+    checkKeywords
+    (
+        dict,
+        "injection/" + name_,
+        wordList
+        ({
+            "region", "composition", "dMin", "dMax", "U", "seed",
+            "maxAttempts", "chunks", "massRate", "start", "end"
+        })
+    );
+
     if (!(dMin_ > 0) || dMax_ < dMin_)
     {
         FatalIOErrorInFunction(dict)

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactPropertyTable.H"
+#include "checkKeywords.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -91,6 +92,12 @@ Foam::contactPropertyTable::contactPropertyTable
                     << " mu ..; }" << nl << exit(FatalIOError);
             }
             const dictionary& d = ent.dict();
+            checkKeywords
+            (
+                d,
+                "interactions/" + ent.keyword(),
+                wordList({"materials", "e", "mu"})
+            );
             const wordList pair(d.get<wordList>("materials"));
             if (pair.size() != 2)
             {

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demMaterial.H"
+#include "checkKeywords.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -50,6 +51,11 @@ Foam::demMaterial::demMaterial(const word& name, const dictionary& dict)
     mu_(dict.get<scalar>("mu")),
     rho_(dict.lookupOrDefault<scalar>("rho", 0))
 {
+    checkKeywords
+    (
+        dict, "materials/" + name_, wordList({"E", "nu", "e", "mu", "rho"})
+    );
+
     auto check = [&](const bool ok, const char* key, const char* rule,
         const scalar value)
     {

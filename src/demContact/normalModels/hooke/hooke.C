@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "hooke.H"
+#include "checkKeywords.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -48,6 +49,7 @@ Foam::normalContactModels::hooke::hooke(const dictionary& dict)
     normalContactModel(dict, typeName),
     k_(coeffDict_.get<scalar>("stiffness"))
 {
+    checkModelCoeffs(dict, typeName, wordList({"stiffness"}));
     if (!(k_ > 0))
     {
         FatalIOErrorInFunction(coeffDict_)

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "constantTorque.H"
+#include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -55,6 +56,7 @@ Foam::rollingResistanceModels::constantTorque::constantTorque
     rollingResistanceModel(dict, typeName),
     mu_(coeffDict_.get<scalar>("mu"))
 {
+    checkModelCoeffs(dict, typeName, wordList({"mu"}));
     if (mu_ < 0)
     {
         FatalIOErrorInFunction(coeffDict_)

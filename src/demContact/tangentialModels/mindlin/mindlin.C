@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "mindlin.H"
+#include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -46,7 +47,9 @@ Foam::tangentialContactModels::mindlin::mindlin(const dictionary& dict)
 :
     tangentialContactModel(dict, typeName),
     damping_(coeffDict_.lookupOrDefault<Switch>("damping", true))
-{}
+{
+    checkModelCoeffs(dict, typeName, wordList({"damping"}));
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "schillerNaumann.H"
+#include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
@@ -47,7 +48,9 @@ Foam::dragModels::schillerNaumann::schillerNaumann(const dictionary& dict)
 :
     dragModel(dict, typeName),
     n_(coeffs_.getOrDefault<scalar>("n", 3.65))
-{}
+{
+    checkModelCoeffs(dict, typeName, wordList({"n"}));
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

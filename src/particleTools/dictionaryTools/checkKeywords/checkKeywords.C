@@ -49,4 +49,19 @@ void Foam::checkKeywords
 }
 
 
+void Foam::checkModelCoeffs
+(
+    const dictionary& dict,
+    const word& modelType,
+    const wordList& valid
+)
+{
+    const word coeffsName(modelType + "Coeffs");
+    if (dict.isDict(coeffsName))
+    {
+        checkKeywords(dict.subDict(coeffsName), coeffsName, valid);
+    }
+}
+
+
 // ************************************************************************* //

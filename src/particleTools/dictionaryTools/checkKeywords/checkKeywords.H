@@ -31,7 +31,8 @@ Description
     keyword and the valid ones when a dictionary of optional settings holds
     an entry that is not one of them.  Optional settings are read with
     defaults, so a misspelt keyword (timeStep { cfl 0.1; } for CFL) would
-    otherwise be ignored without a word.
+    otherwise be ignored without a word.  checkModelCoeffs does the same
+    for the coefficient dictionary <type>Coeffs of a selected model.
 
 SourceFiles
     checkKeywords.C
@@ -55,6 +56,15 @@ void checkKeywords
 (
     const dictionary& dict,
     const word& context,
+    const wordList& valid
+);
+
+//- The same for the optional coefficients <modelType>Coeffs of a model
+//  selected in dict, when dict has them
+void checkModelCoeffs
+(
+    const dictionary& dict,
+    const word& modelType,
     const wordList& valid
 );
 
