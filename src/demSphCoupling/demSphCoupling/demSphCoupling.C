@@ -34,6 +34,7 @@ License
 #include "labelIOField.H"
 #include "scalarIOField.H"
 #include "vectorIOField.H"
+#include <algorithm>
 #include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -155,6 +156,8 @@ Foam::demSphCoupling::demSphCoupling
     writeFields_(dict_.getOrDefault<bool>("writeFields", true)),
     exchange_(),
     Vf_(),
+    holdFluidDensity_(dict_.getOrDefault<bool>("holdFluidDensity", true)),
+    epsOld_(),
     elapsed_(0),
     nUpdates_(0),
     wallStart_(wallClock())
@@ -164,7 +167,8 @@ Foam::demSphCoupling::demSphCoupling
     {
         DynamicList<word> valid
         ({
-            "dragModel", "epsMin", "shepardDry", "shepardWet", "writeFields"
+            "dragModel", "epsMin", "shepardDry", "shepardWet", "writeFields",
+            "holdFluidDensity"
         });
         const wordList models
         (
@@ -181,7 +185,8 @@ Foam::demSphCoupling::demSphCoupling
         << ", epsMin " << epsMin_
         << ", Shepard sum dry/wet " << force_.shepardDry() << "/"
         << force_.shepardWet()
-        << ", kernel support " << fluid.kernel().support() << nl << endl;
+        << ", kernel support " << fluid.kernel().support()
+        << ", holdFluidDensity " << Switch(holdFluidDensity_) << nl << endl;
 
     // A new fluid lattice through the grains (initialFluid
     // fluidFractionFromGrains): mass and density times eps_a, so that the
@@ -236,7 +241,18 @@ void Foam::demSphCoupling::update()
 {
     const scalar start = wallClock();
 
-    compute();
+    if (holdFluidDensity_)
+    {
+        const scalarField& eps = fluid_.eps();
+        epsOld_.setSize(eps.size());
+        std::copy(eps.begin(), eps.end(), epsOld_.begin());
+        compute();
+        fluid_.holdFluidDensity(epsOld_);
+    }
+    else
+    {
+        compute();
+    }
 
     elapsed_ += wallClock() - start;
     ++nUpdates_;

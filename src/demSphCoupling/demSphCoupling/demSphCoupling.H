@@ -69,7 +69,19 @@ Usage
         shepardDry      0.2;        // optional, dry below this Shepard sum
         shepardWet      0.8;        // optional, fully immersed above it
         writeFields     true;       // optional, fields in <time>/coupling
+        holdFluidDensity true;      // optional, see below
     \endverbatim
+
+    holdFluidDensity (default true; sphCloud's pressureGradient
+    fluidDensity only): at each update the fluid's rhoBar_a is scaled by
+    eps_new/eps_old, so that the grains' motion through a fluid particle's
+    kernel does not compress the fluid (its density rhoBar/eps follows the
+    fluid's own motion only).  The grains get F_D/eps - V rho_f g (model B):
+    they do no work against the fluid's pressure, so a compression by their
+    motion would be energy from nowhere.  Measured in the two-phase dam
+    break (tutorials/damBreakParticles): with false the water film over the
+    spreading bed reaches 3-4 m/s and 1.3-2 rho0, twice the speed of the
+    same water without beads.  The fluid's mass is never changed.
 
     epsMin: random close packing of spheres leaves eps = 0.36; the point-
     sampled kernel sum scatters below that in a dense bed, and eps enters
@@ -142,6 +154,12 @@ class demSphCoupling
 
         //- SPH volumes m_a/rhoBar_a of the fluid particles
         DynamicList<scalar> Vf_;
+
+        //- Hold the fluid's own density at updates (see Usage)
+        const bool holdFluidDensity_;
+
+        //- Fluid fractions before an update
+        DynamicList<scalar> epsOld_;
 
         //- Wall-clock seconds spent in update()
         scalar elapsed_;

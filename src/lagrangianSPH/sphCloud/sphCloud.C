@@ -1366,6 +1366,28 @@ void Foam::sphCloud::setInitialFluidFraction(const scalarField& eps)
 }
 
 
+void Foam::sphCloud::holdFluidDensity(const UList<scalar>& epsOld)
+{
+    if (!pressureFluidDensity_)
+    {
+        return;
+    }
+    if (epsOld.size() != size())
+    {
+        FatalErrorInFunction
+            << epsOld.size() << " old fluid fractions for " << size()
+            << " particles" << exit(FatalError);
+    }
+
+    const label n = size();
+    #pragma omp parallel for schedule(static) if(parallel())
+    for (label i = 0; i < n; ++i)
+    {
+        rho_[i] *= eps_[i]/epsOld[i];
+    }
+}
+
+
 void Foam::sphCloud::injectFeed()
 {
     if (feeds_.empty())

@@ -85,8 +85,14 @@ Description
         field cancels exactly, and pressure term and continuity are the
         adjoint pair of standard SPH (energy sum_a m_a |u_a|^2/2 +
         (m_a/eps_a) e(rho_a) conserved up to the slow change of m/eps).
-        The grains' motion still compresses the fluid (eps changes at a
-        fixed point at each coupling update, rhoBar does not).
+        The grains' motion would still compress the fluid (eps changes at
+        a fixed point at each coupling update): with model B's forces the
+        grains do no work against that pressure (they feel rho_f g, not
+        grad p), so it is energy from nowhere, released as fluid jets
+        (2-3x the dam-break speed where a bed spreads under a water
+        film).  The coupling therefore scales rhoBar with eps at its
+        updates (holdFluidDensity, couplingProperties holdFluidDensity):
+        rho changes by the fluid's own motion only.
     A mixture at rest needs V = m/rhoBar uniform: a lattice of spacing dx
     with m_a = eps_a rho0 dx^3 and rhoBar_a = eps_a rho(p), p the water
     column (initialFluid fluidFractionFromGrains).
@@ -796,6 +802,13 @@ public:
             //  order) of the grains: mass and density times eps, books
             //  the initial mass, recomputes the rates (fInt() as set)
             void setInitialFluidFraction(const scalarField& eps);
+
+            //- After the coupling has written new fluid fractions over
+            //  epsOld (storage order): scale rhoBar by eps/epsOld, so that
+            //  the fluid's own density rhoBar/eps (and its pressure) does
+            //  not jump when grains move through a particle's kernel
+            //  (fluidDensity form only; mass unchanged)
+            void holdFluidDensity(const UList<scalar>& epsOld);
 
 
         // Write

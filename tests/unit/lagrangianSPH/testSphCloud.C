@@ -131,6 +131,43 @@ TEST(sphCloud, createsLatticeFromDictionary)
 }
 
 
+TEST(sphCloud, holdFluidDensityKeepsPressureAndMass)
+{
+    // A coupling update lowers eps (grains moved in): rhoBar follows, the
+    // fluid's own density and pressure do not jump, the mass stays
+    const fileName dir(sphTest::makeCase(sphTest::fluidDict()));
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+    randomise(fluid, 0, 0.01);
+
+    const scalarField rhoBar0(fluid.rho());
+    const scalarField mass0(fluid.mass());
+    const scalarField epsOld(fluid.eps());
+    forAll(fluid.eps(), i)
+    {
+        fluid.eps()[i] = 1 - 0.5*scalar(i % 7)/7;
+    }
+    fluid.holdFluidDensity(epsOld);
+    forAll(fluid.eps(), i)
+    {
+        const scalar eps = fluid.eps()[i];
+        EXPECT_NEAR(fluid.rho()[i], eps*rhoBar0[i], 1e-12*rhoBar0[i]);
+        EXPECT_NEAR(fluid.rho()[i]/eps, rhoBar0[i], 1e-12*rhoBar0[i]);
+        EXPECT_EQ(fluid.mass()[i], mass0[i]);
+    }
+
+    // A wrong-sized old field is a fatal error
+    FatalError.throwExceptions();
+    EXPECT_THROW
+    (
+        fluid.holdFluidDensity(scalarField(fluid.size() + 1, 1)),
+        Foam::error
+    );
+    FatalError.dontThrowExceptions();
+}
+
+
 TEST(sphCloud, rigidTranslationHasNoViscousForce)
 {
     // Uniform velocity: u_ab = 0, so the Morris term must vanish exactly
