@@ -4,8 +4,14 @@ starts to rise: fronts.png and fronts.dat (columns t, water, beads in m).
 
 The fronts are the 99.5 % quantiles of x (centre + half a spacing for the
 water, + the radius for the beads) written by the particleFront function
-objects; the maxima are drawn thin."""
+objects; the maxima are drawn thin.
+
+Also prints what the tutorial README quotes: the fronts every 0.025 s, when
+each reaches the end wall, the front speeds, the shares of beads and water
+past the gate at the written times, the bed profile at the last one, and
+the largest fluid speed and density of the log."""
 import os
+import re
 import sys
 
 import numpy as np
@@ -22,6 +28,72 @@ def load(name):
             rows.append(np.loadtxt(f, comments="#", ndmin=2))
     a = np.vstack(rows)
     return a[np.argsort(a[:, 0])]
+
+
+def readField(path):
+    """Values of an OpenFOAM ascii list file (scalars, or vectors as rows)"""
+    txt = open(path).read()
+    body = re.sub(r"//.*", "", txt[txt.find("}", txt.find("FoamFile")) + 1:])
+    uni = re.search(r"(\d+)\s*\{([^}]*)\}", body)
+    if uni and (not re.search(r"\d+\s*\(", body)
+                or uni.start() < re.search(r"\d+\s*\(", body).start()):
+        return np.full(int(uni.group(1)), float(uni.group(2)))
+    m = re.search(r"(\d+)\s*\(", body)
+    n = int(m.group(1))
+    vals = np.array(body[m.end():].replace("(", " ").replace(")", " ")
+                    .split(), dtype=float)
+    k = len(vals)//n if n else 1
+    return vals[:n*k].reshape(n, k) if k > 1 else vals[:n]
+
+
+def summary(w, g, gateX=0.05, endX=0.2):
+    print("\n  t (s)   water front (cm)   beads front (cm)")
+    for t in np.arange(0.025, w[-1, 0] + 1e-9, 0.025):
+        print("  %.3f   %6.1f             %6.1f"
+              % (t, 100*np.interp(t, w[:, 0], w[:, 2]),
+                 100*np.interp(t, g[:, 0], g[:, 2])))
+    for name, a in (("water", w), ("beads", g)):
+        at = a[a[:, 2] >= endX - 0.005, 0]
+        t6 = np.interp(0.06, a[:, 2], a[:, 0]) if a[:, 2].max() > 0.06 else 0
+        t16 = np.interp(0.16, a[:, 2], a[:, 0]) if a[:, 2].max() > 0.16 else 0
+        print("  %s: at the end wall (x > %.1f cm) from t = %s; front speed"
+              " 6 -> 16 cm: %s"
+              % (name, 100*(endX - 0.005),
+                 "%.3f s" % at[0] if len(at) else "(not reached)",
+                 "%.2f m/s" % (0.1/(t16 - t6)) if t16 > t6 > 0 else "-"))
+    times = sorted((d for d in os.listdir(".")
+                    if re.match(r"^[0-9.e+-]+$", d) and os.path.isdir(d)
+                    and os.path.isdir(os.path.join(d, "grains"))), key=float)
+    print("\n  t (s)   beads past the gate   water past the gate")
+    for d in times:
+        xg = readField(os.path.join(d, "grains", "positions"))
+        xf = readField(os.path.join(d, "fluid", "positions"))
+        mf = readField(os.path.join(d, "fluid", "mass"))
+        print("  %-6s  %5.1f %%               %5.1f %%"
+              % (d, 100*np.mean(xg[:, 0] > gateX),
+                 100*mf[xf[:, 0] > gateX].sum()/mf.sum()))
+    if times:
+        d = times[-1]
+        xg = readField(os.path.join(d, "grains", "positions"))
+        edges = np.arange(0, endX + 1e-9, 0.025)
+        prof = []
+        for a, b in zip(edges[:-1], edges[1:]):
+            z = xg[(xg[:, 0] >= a) & (xg[:, 0] < b), 2]
+            prof.append("%.1f" % (100*np.quantile(z, 0.95)) if len(z) else "-")
+        print("  bed height at t = %s (95 %% quantile per 2.5 cm of x, cm):"
+              " %s" % (d, ", ".join(prof)))
+    if os.path.isfile("log.dempsphFoam"):
+        u, r = [], []
+        for line in open("log.dempsphFoam"):
+            m = re.search(r"max \|U\| ([0-9.e+-]+), rho/\(eps rho0\)"
+                          r" ([0-9.e+-]+) \.\. ([0-9.e+-]+)", line)
+            if m:
+                u.append(float(m.group(1)))
+                r.append((float(m.group(2)), float(m.group(3))))
+        if u:
+            r = np.array(r)
+            print("  fluid at the write times: max |U| %.2f m/s, rho/(eps"
+                  " rho0) %.3f .. %.3f" % (max(u), r[:, 0].min(), r[:, 1].max()))
 
 
 def main():
@@ -51,6 +123,7 @@ def main():
     fig.savefig("fronts.png", dpi=120)
     print("fronts.png: water front %.1f cm, beads front %.1f cm at t = %.3f s"
           % (100*w[-1, 2], 100*gq[-1], t[-1]))
+    summary(w, g)
 
 
 if __name__ == "__main__":
