@@ -15,9 +15,16 @@ current exchange than the grains: P(t) - dt/2 sum_i F_i(t) is conserved
 (up to the changes of dt), and that is what is checked (the plain error is
 printed too).  F_i(t) from <t>/coupling/Fint, dt from <t>/uniform/time.
 
-    analyse.py CASE   -> exit 0 when error < 0.1 % |J| at every time and J
-                         is substantial (> 20 % of the grains' initial
-                         momentum)
+Also the fluid's density: in free fall, without walls, the only pressure is
+the dynamic one of the flow the grains induce, at most rho_f v^2 with v the
+initial slip 0.2 m/s: 40 Pa, rho/(eps rho0) - 1 = p/(rho0 c^2) = 4e-4 at
+c = 10 m/s.  The grains appearing (first step) and moving through the fluid
+must not compress it beyond that (couplingProperties holdFluidDensity; with
+it off the density scatters by 0.9 %): |rho/(eps rho0) - 1| < 1e-3.
+
+    analyse.py CASE   -> exit 0 when error < 0.1 % |J| at every time, J is
+                         substantial (> 20 % of the grains' initial
+                         momentum) and the density stays within 1e-3
 """
 import math
 import os
@@ -51,7 +58,9 @@ def state(case, name):
             if line.split()[:1] == ["deltaT"]:
                 dt = float(line.split()[1].rstrip(";"))
     lag = 0.5*dt*F.sum(axis=0)
-    return mf, Uf, mg, Ug, ig, lag
+    rhoRatio = (read_field(os.path.join(d, "fluid", "rho"))
+                /(read_field(os.path.join(d, "fluid", "eps"))*sc.RHO0))
+    return mf, Uf, mg, Ug, ig, lag, rhoRatio
 
 
 def main(case):
@@ -65,7 +74,7 @@ def main(case):
     # Reference: the first write time (the grains are injected in the
     # first step)
     t0, n0 = times[0]
-    mf0, Uf0, mg0, Ug0, ig0, lag0 = state(case, n0)
+    mf0, Uf0, mg0, Ug0, ig0, lag0, rr0 = state(case, n0)
     nG = len(mg0)
     if nG != sc.N_GRAINS:
         print("FAIL %d grains injected, expected %d" % (nG, sc.N_GRAINS))
@@ -77,10 +86,12 @@ def main(case):
 
     ok = True
     worst = 0.0
+    worstRho = np.abs(rr0 - 1).max()
     print("%8s %12s %12s %12s %12s" % ("t", "|J|", "|err|", "|err|/|J|",
                                        "plain/|J|"))
     for t, n in times[1:]:
-        mf, Uf, mg, Ug, ig, lag = state(case, n)
+        mf, Uf, mg, Ug, ig, lag, rr = state(case, n)
+        worstRho = max(worstRho, np.abs(rr - 1).max())
         P = (mf[:, None]*Uf).sum(axis=0) + (mg[:, None]*Ug).sum(axis=0)
         plain = np.linalg.norm(P - P0 - M*G*(t - t0))
         err = np.linalg.norm(P - lag - (P0 - lag0) - M*G*(t - t0))
@@ -97,10 +108,16 @@ def main(case):
               " momentum %.3e: the test would not test" % (Jend,
                                                            np.linalg.norm(Pg0)))
         return 1
+    print("fluid density: max |rho/(eps rho0) - 1| = %.2e (limit 1e-3)"
+          % worstRho)
+    if worstRho >= 1e-3:
+        print("FAIL the grains compress the fluid: |rho/(eps rho0) - 1| up"
+              " to %.2e" % worstRho)
+        return 1
     if ok:
         print("PASS fluid + grains momentum changes only by gravity: error"
-              " <= %.2e of the exchanged impulse (%d grains, %d fluid)"
-              % (worst, nG, len(mf0)))
+              " <= %.2e of the exchanged impulse (%d grains, %d fluid);"
+              " fluid density within %.1e" % (worst, nG, len(mf0), worstRho))
         return 0
     print("FAIL momentum error up to %.3e of the exchanged impulse" % worst)
     return 1

@@ -25,6 +25,7 @@ N_GRAINS = 60
 D_GRAIN = 0.002
 RHO_GRAIN = 2500.0
 U_GRAIN = (0.2, 0, 0)
+RHO0 = 1000.0
 
 
 def main(case):
@@ -60,7 +61,7 @@ value           (0 0 -9.81);
 kernel          cubicSpline;
 dx              %.15g;
 hdx             1.3;
-rho0            1000;
+rho0            %g;
 nu              1e-6;
 gamma           1;
 maxVelocity     1;
@@ -75,7 +76,7 @@ initialFluid
         max         (%.15g %.15g %.15g);
     }
 }
-""" % (DX, *(3*[(N + 0.25)*DX])))
+""" % (DX, RHO0, *(3*[(N + 0.25)*DX])))
 
     m = 0.5*DX
     write_dict(c("constant", "demProperties"), """\
