@@ -1019,7 +1019,7 @@ void Foam::sphCloud::checkStart() const
     if (bad != labelMax)
     {
         const word lastGood(time_.timeName(time_.value() - time_.deltaTValue()));
-        writeFields(lastGood);
+        writeLastGoodState();
 
         FatalErrorInFunction
             << "fluid particle id " << ids_[bad] << " has a non-physical"
@@ -1029,9 +1029,23 @@ void Foam::sphCloud::checkStart() const
             << eps_[bad] << ", fInt " << fInt_[bad] << nl
             << "    (allowed densityRange " << rhoRatioMin_ << ' '
             << rhoRatioMax_ << "); that state, time " << lastGood
-            << ", is written to " << time_.path()/lastGood/name()
+            << ", is written to " << time_.path()/lastGood
             << exit(FatalError);
     }
+}
+
+
+void Foam::sphCloud::writeLastGoodState() const
+{
+    // The whole case at the start of the step, not only the fluid: the
+    // grains advance after the fluid, so they too are still there, and a
+    // restart from latestTime must find both clouds and uniform/time
+    Time& runTime = const_cast<Time&>(time_);
+    const scalar t = runTime.value();
+    const label index = runTime.timeIndex();
+    runTime.setTime(t - runTime.deltaTValue(), index - 1);
+    runTime.writeNow();
+    runTime.setTime(t, index);
 }
 
 
@@ -1055,7 +1069,7 @@ void Foam::sphCloud::failStep(const label bad, const scalar dt)
     }
 
     const word lastGood(time_.timeName(time_.value() - dt));
-    writeFields(lastGood);
+    writeLastGoodState();
 
     FatalErrorInFunction
         << "fluid particle id " << ids_[bad] << " has a non-physical state"
@@ -1065,7 +1079,7 @@ void Foam::sphCloud::failStep(const label bad, const scalar dt)
         << " (allowed densityRange " << rhoRatioMin_ << ' '
         << rhoRatioMax_ << ")" << nl
         << "    the state of the last good step, time " << lastGood
-        << ", is written to " << time_.path()/lastGood/name() << nl
+        << ", is written to " << time_.path()/lastGood << nl
         << "    reduce the time step (timeStep coefficients, maxDeltaT)"
         << " or check the walls and the initial fluid"
         << exit(FatalError);

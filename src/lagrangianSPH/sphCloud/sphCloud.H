@@ -624,6 +624,11 @@ private:
         //  stop
         void failStep(const label bad, const scalar dt);
 
+        //- Write the whole case (every registered object: both clouds,
+        //  uniform/time) at the start of the current step, t - deltaT, so
+        //  that a restart from latestTime continues from a complete state
+        void writeLastGoodState() const;
+
         //- Append the feed chunks due in this step (before the kick)
         void injectFeed();
 

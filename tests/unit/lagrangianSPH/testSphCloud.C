@@ -410,6 +410,8 @@ TEST(sphCloud, nonPhysicalDensityStopsWithIdAndTime)
     // The last good state, t = 1e-4, was written
     EXPECT_TRUE(isFile(dir/"0.0001"/"fluid"/"positions"));
     EXPECT_TRUE(isFile(dir/"0.0001"/"fluid"/"rho"));
+    // as a complete time a restart can start from
+    EXPECT_TRUE(isFile(dir/"0.0001"/"uniform"/"time"));
 }
 
 
