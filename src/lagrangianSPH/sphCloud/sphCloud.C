@@ -194,17 +194,23 @@ void Foam::sphCloud::readParameters()
         const dictionary tsDict(dict.subOrEmptyDict("timeStep"));
         checkKeywords
         (
-            tsDict, "timeStep", wordList({"CFL", "viscous", "force"})
+            tsDict, "timeStep", wordList({"CFL", "viscous", "force", "wall"})
         );
         cflCoeff_ = tsDict.lookupOrDefault<scalar>("CFL", 0.2);
         viscousCoeff_ = tsDict.lookupOrDefault<scalar>("viscous", 0.125);
         forceCoeff_ = tsDict.lookupOrDefault<scalar>("force", 0.25);
-        if (!(cflCoeff_ > 0) || !(viscousCoeff_ > 0) || !(forceCoeff_ > 0))
+        wallCoeff_ = tsDict.lookupOrDefault<scalar>("wall", 0.5);
+        if
+        (
+            !(cflCoeff_ > 0) || !(viscousCoeff_ > 0) || !(forceCoeff_ > 0)
+         || !(wallCoeff_ > 0)
+        )
         {
             FatalIOErrorInFunction(dict)
-                << "entries 'timeStep/CFL', 'viscous' and 'force' must be"
-                << " > 0, got " << cflCoeff_ << ", " << viscousCoeff_
-                << ", " << forceCoeff_ << exit(FatalIOError);
+                << "entries 'timeStep/CFL', 'viscous', 'force' and 'wall'"
+                << " must be > 0, got " << cflCoeff_ << ", " << viscousCoeff_
+                << ", " << forceCoeff_ << ", " << wallCoeff_
+                << exit(FatalIOError);
         }
     }
 
@@ -904,6 +910,10 @@ void Foam::sphCloud::addWallForces()
         contactBuffers_.setSize(nThreads);
     }
 
+    // Largest contact stiffness (sum over a particle's contacts, as the
+    // forces add): the wall's time-step bound, see wallDeltaT
+    scalar kMax = 0;
+
     #pragma omp parallel if(parallel())
     {
         label thread = 0;
@@ -912,7 +922,7 @@ void Foam::sphCloud::addWallForces()
         #endif
         DynamicList<wallContact>& contacts = contactBuffers_[thread];
 
-        #pragma omp for schedule(dynamic, 512)
+        #pragma omp for schedule(dynamic, 512) reduction(max:kMax)
         for (label i = 0; i < n; ++i)
         {
             // Nothing within r0 can have come closer than the cleared
@@ -932,11 +942,31 @@ void Foam::sphCloud::addWallForces()
             }
             wallClear_[i] = dMin;
             const vector f(wallForce_->force(contacts));
+            if (dMin < r0)
+            {
+                scalar k = 0;
+                for (const wallContact& c : contacts)
+                {
+                    k += wallForce_->stiffness(c.distance);
+                }
+                kMax = max(kMax, k);
+            }
             sux_[i] += f.x();
             suy_[i] += f.y();
             suz_[i] += f.z();
         }
     }
+
+    wallStiffness_ = kMax;
+}
+
+
+Foam::scalar Foam::sphCloud::wallDeltaT() const
+{
+    return
+        wallStiffness_ > 0
+      ? wallCoeff_/std::sqrt(wallStiffness_)
+      : GREAT;
 }
 
 
@@ -1129,6 +1159,8 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     cflCoeff_(0.2),
     viscousCoeff_(0.125),
     forceCoeff_(0.25),
+    wallCoeff_(0.5),
+    wallStiffness_(0),
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
     reinitInterval_(0),
@@ -1333,6 +1365,10 @@ Foam::scalar Foam::sphCloud::maxDeltaT() const
     if (nu_ > 0)
     {
         dt = min(dt, viscousCoeff_*h_*h_/nu_);
+    }
+    if (wallStiffness_ > 0)
+    {
+        dt = min(dt, wallDeltaT());
     }
     return dt;
 }

@@ -116,7 +116,16 @@ Description
     two sweeps share the neighbour search and each carries only its own
     terms.  The rates a_n and xsph_n are part of the restart state, so a
     restarted run continues bit for bit.  The time-step limit (maxDeltaT)
-    combines the acoustic CFL, viscous and force criteria.
+    combines the acoustic CFL, viscous and force criteria and a bound for
+    the wall contacts: the force criterion takes h as the length over which
+    the acceleration changes, but a repulsive wall's force changes over
+    r/(p1 + 1), so a particle driven at 2-4 m/s into a wall (a lifter
+    entering the pool, a falling jet) meets an oscillation with
+    omega dt > 1 and leaves faster than it came (leapfrog's energy error;
+    unstable past omega dt = 2).  The bound is
+    dt <= wall/sqrt(max_a sum_w -df/dr(d_aw)) (omega dt <= wall), over the
+    particles nearer a wall than its range; at rest on a wall it is above
+    the CFL step and costs nothing.
 
     Neighbour search: particles are binned into a cellLinkedList of cells
     about h (half the kernel support), particle storage is reordered into
@@ -151,7 +160,7 @@ Usage
     wallForce       { D 19.6; r0 0.01; }  // optional: D u_max^2, r0 dx/2
     densityDiffusion { type none; }  // or molteniColagrossi; delta 0.1;
                                     // hydrostaticCorrection true;
-    timeStep        { CFL 0.2; viscous 0.125; force 0.25; }   // optional
+    timeStep        { CFL 0.2; viscous 0.125; force 0.25; wall 0.5; } // optional
     neighbourSearch { skin 0.2; cellFactor 0.5; }   // optional (skin in h)
     domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
     densityRange    (0.5 2);        // optional: rho/(eps rho0) allowed
@@ -321,6 +330,11 @@ private:
             scalar cflCoeff_;
             scalar viscousCoeff_;
             scalar forceCoeff_;
+            scalar wallCoeff_;
+
+            //- Largest wall-contact stiffness -df/dr of the last force
+            //  evaluation (1/s^2)
+            scalar wallStiffness_;
 
             //- Allowed range of rho/(eps rho0)
             scalar rhoRatioMin_;
@@ -609,6 +623,10 @@ private:
 
         //- Add the Monaghan wall forces to the new acceleration
         void addWallForces();
+
+        //- Time-step bound of the stiffest wall contact,
+        //  wall/sqrt(-df/dr), GREAT without one
+        scalar wallDeltaT() const;
 
         //- Bound on the displacement of the moving walls in this step
         scalar wallDisplacement() const;

@@ -470,4 +470,103 @@ TEST(sphCloud, timeStepCriteria)
 }
 
 
+namespace
+{
+
+//- Speed after one particle, thrown at 5 m/s onto a plane wall (no
+//  gravity, no neighbours: the wall force alone), has bounced back out of
+//  the wall's range, with the time step of maxDeltaT; also the smallest
+//  and largest step taken
+scalar reboundSpeed
+(
+    const std::string& timeStep,
+    scalar& dtMin,
+    scalar& dtMax
+)
+{
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "wallForce { D 2.25; }\n" + timeStep,
+                "min (0 0 0.02); max (0.01 0.01 0.03);"
+            )
+        )
+    );
+    sphTest::writeBoxStl
+    (
+        dir/"constant"/"triSurface"/"floor.stl",
+        point(-1, -1, -0.1),
+        point(1, 1, 0),
+        false
+    );
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls
+    (
+        sphTest::makeWalls(*runTime, "floor { file \"floor.stl\"; }")
+    );
+    sphCloud fluid(*runTime, *walls);
+    EXPECT_EQ(fluid.size(), 1);
+
+    // From z = 0.025, two centimetres above the force's range r0 = dx/2
+    const scalar v = 5;
+    fluid.U()[0] = vector(0, 0, -v);
+    fluid.updateRates();
+
+    dtMin = GREAT;
+    dtMax = 0;
+    for (label step = 0; step < 100000; ++step)
+    {
+        const scalar dt = fluid.maxDeltaT();
+        dtMin = min(dtMin, dt);
+        dtMax = max(dtMax, dt);
+        runTime->setDeltaT(dt);
+        ++(*runTime);
+        fluid.evolve();
+        if (fluid.U()[0].z() > 0 && fluid.positions()[0].z() > 0.0052)
+        {
+            return mag(fluid.U()[0]);
+        }
+    }
+    ADD_FAILURE() << "the particle did not come back";
+    return 0;
+}
+
+} // End anonymous namespace
+
+
+TEST(sphCloud, wallContactTimeStepKeepsTheRebound)
+{
+    // The repulsive wall is conservative: the particle should leave it as
+    // fast as it came.  Its force changes over r/13, not h, so the force
+    // criterion alone leaves omega dt of order 1 in the contact, and
+    // leapfrog gains energy there (measured: 5.44 m/s out for 5 in).  The
+    // wall bound (omega dt <= wall) turns that into a small loss that
+    // vanishes with the coefficient (first order: the step changes within
+    // the contact); measured -2.9 % at 0.5, -1.2 % at 0.25, -0.3 % at 0.1
+    scalar dtMin, dtMax;
+    const scalar v = 5;
+    const scalar bounded =
+        reboundSpeed("timeStep { wall 0.5; }", dtMin, dtMax);
+    Info<< "rebound at 5 m/s with the wall bound 0.5: " << bounded
+        << " m/s, steps " << dtMin << " .. " << dtMax << endl;
+    EXPECT_LE(bounded, v*(1 + 1e-3));       // no energy from the wall
+    EXPECT_GE(bounded, 0.96*v);
+    EXPECT_LT(dtMin, 0.5*dtMax);            // the bound acted
+
+    const scalar fine = reboundSpeed("timeStep { wall 0.1; }", dtMin, dtMax);
+    Info<< "with the wall bound 0.1: " << fine << " m/s" << endl;
+    EXPECT_NEAR(fine, v, 0.005*v);
+
+    const scalar unbounded =
+        reboundSpeed("timeStep { wall 1e6; }", dtMin, dtMax);
+    Info<< "without it: " << unbounded << " m/s, steps " << dtMin << " .. "
+        << dtMax << endl;
+    EXPECT_GT(unbounded, v*(1 + 1e-3));     // what the bound prevents
+}
+
+
 // ************************************************************************* //

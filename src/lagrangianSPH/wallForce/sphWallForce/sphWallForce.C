@@ -69,6 +69,20 @@ Foam::sphWallForce::sphWallForce
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::scalar Foam::sphWallForce::stiffness(const scalar r) const
+{
+    const scalar R = range();
+    if (!(r < R))
+    {
+        return 0;
+    }
+    const scalar delta = 1e-4*R;
+    const scalar ra = max(r - delta, scalar(0));
+    const scalar rb = r + delta;
+    return max((f(ra) - f(rb))/(rb - ra), scalar(0));
+}
+
+
 Foam::vector Foam::sphWallForce::force
 (
     const UList<wallContact>& contacts

@@ -180,6 +180,11 @@ public:
         //- Magnitude of the force per unit mass at distance r (along n)
         virtual scalar f(const scalar r) const = 0;
 
+        //- Stiffness -df/dr at distance r (>= 0, 0 at and beyond the
+        //  range), by central difference of f so that every model has
+        //  one: the time-step bound of a wall contact (sphCloud)
+        scalar stiffness(const scalar r) const;
+
         //- Contact combination
         cornerModel corners() const
         {
