@@ -1161,6 +1161,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     forceCoeff_(0.25),
     wallCoeff_(0.5),
     wallStiffness_(0),
+    nWallLimited_(0),
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
     reinitInterval_(0),
@@ -1515,6 +1516,10 @@ void Foam::sphCloud::evolve()
     const scalar dt = time_.deltaTValue();
     const scalar dtHalf = 0.5*dt;
     const label n0 = size();
+    if (wallStiffness_ > 0 && dt >= (1 - 1e-9)*wallDeltaT())
+    {
+        ++nWallLimited_;
+    }
     searchListValid_ = false;
 
     // Half kick and half drift

@@ -336,6 +336,9 @@ private:
             //  evaluation (1/s^2)
             scalar wallStiffness_;
 
+            //- Steps whose time step the wall bound set (reported)
+            label nWallLimited_;
+
             //- Allowed range of rho/(eps rho0)
             scalar rhoRatioMin_;
             scalar rhoRatioMax_;

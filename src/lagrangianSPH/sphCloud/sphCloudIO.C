@@ -254,7 +254,8 @@ void Foam::sphCloud::report(Ostream& os) const
     os  << "fluid: " << n << " particles, max |U| " << std::sqrt(uMax)
         << ", rho/(eps rho0) " << rMin << " .. " << rMax
         << ", deltaT " << time_.deltaTValue()
-        << ", removed " << nRemoved_ << endl;
+        << ", removed " << nRemoved_
+        << ", steps set by a wall contact " << nWallLimited_ << endl;
 }
 
 
