@@ -212,6 +212,40 @@ TEST(sphKernel, fastPathMatchesVirtual)
 }
 
 
+TEST(sphKernel, cubicSplinePairingCorrection)
+{
+    // Thomas & Couchman: dW/dr held at its extreme, dW/dr(2h/3) =
+    // -alpha_D/h, below q = 2/3; W and the gradient beyond unchanged
+    const scalar h = 0.01;
+    const sphKernels::cubicSpline plain(makeDict("kernel cubicSpline;"), h);
+    const sphKernels::cubicSpline tc
+    (
+        makeDict("kernel cubicSpline; pairingCorrection yes;"), h
+    );
+    EXPECT_FALSE(plain.pairingCorrection());
+    EXPECT_TRUE(tc.pairingCorrection());
+
+    const scalar alpha = 1/(constant::mathematical::pi*h*h*h);
+    EXPECT_NEAR(plain.dWdr(2*h/3), -alpha/h, 1e-12*alpha/h);
+
+    for (label i = 1; i <= 300; ++i)
+    {
+        const scalar r = 2.2*h*i/300;
+        EXPECT_DOUBLE_EQ(tc.W(r), plain.W(r));
+        const scalar expect = r < 2*h/3 ? -alpha/h : plain.dWdr(r);
+        EXPECT_NEAR(tc.dWdr(r), expect, 1e-12*alpha/h) << "r/h " << r/h;
+        scalar w, f;
+        tc.evaluate(r*r, w, f);
+        EXPECT_NEAR(f*r, expect, 1e-10*alpha/h);
+        EXPECT_NEAR(tc.F(r)*r, expect, 1e-10*alpha/h);
+    }
+
+    // Close particles keep their repulsion (the plain spline loses it)
+    EXPECT_NEAR(tc.dWdr(0.05*h), -alpha/h, 1e-12*alpha/h);
+    EXPECT_GT(plain.dWdr(0.05*h), -0.2*alpha/h);
+}
+
+
 TEST(sphKernel, paperCubicSplineValues)
 {
     // alpha_D = 1/(pi h^3); W(0) = alpha_D, W(h) = alpha_D/4

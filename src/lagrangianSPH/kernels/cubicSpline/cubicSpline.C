@@ -29,6 +29,7 @@ License
 #include "cubicSpline.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
+#include "Switch.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -52,7 +53,13 @@ Foam::sphKernels::cubicSpline::cubicSpline
 :
     sphKernel(dict, h),
     alpha_(1/(constant::mathematical::pi*h*h*h)),
-    alphaOverH_(alpha_/h)
+    alphaOverH_(alpha_/h),
+    qFloor_
+    (
+        coeffs_.lookupOrDefault<Switch>("pairingCorrection", false)
+      ? 2.0/3.0
+      : -1
+    )
 {}
 
 
