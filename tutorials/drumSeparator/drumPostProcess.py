@@ -59,7 +59,7 @@ def readDat(fileName):
             if not line.strip():
                 continue
             rows.append([float(v) for v in line.split()])
-    if names is None:
+    if names is None and rows:
         raise RuntimeError("%s: no '# Time' header" % fileName)
     return names, rows
 
@@ -86,6 +86,9 @@ def load(caseDir, which=LOGNAME, fo="massFlow"):
     table = []
     for t0, f in logs:
         n, rows = readDat(f)
+        if n is None:
+            # Empty: a run that stopped before its first write
+            continue
         if names is None:
             names = n
         elif n != names:
