@@ -961,6 +961,26 @@ void Foam::sphCloud::addWallForces()
 }
 
 
+bool Foam::sphCloud::keepOffWall(const label i, const point& x0)
+{
+    wallContact c;
+    if (!walls_.findCrossing(x0, positions_[i], c))
+    {
+        return false;
+    }
+
+    positions_[i] = x0;
+    const scalar un = (U_[i] - c.velocity) & c.normal;
+    if (un < 0)
+    {
+        U_[i] -= 2*un*c.normal;
+    }
+    // Query the walls at the next force evaluation
+    wallClear_[i] = 0;
+    return true;
+}
+
+
 Foam::scalar Foam::sphCloud::wallDeltaT() const
 {
     return
@@ -1162,6 +1182,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     wallCoeff_(0.5),
     wallStiffness_(0),
     nWallLimited_(0),
+    nWallCrossings_(0),
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
     reinitInterval_(0),
@@ -1536,22 +1557,31 @@ void Foam::sphCloud::evolve()
     const scalar wallDisp = wallDisplacement();
     scalar maxStep = 0;
     label nOutside = 0;
+    label nCrossings = 0;
 
     #pragma omp parallel for schedule(static) if(parallel()) \
-        reduction(max:maxStep) reduction(+:nOutside)
+        reduction(max:maxStep) reduction(+:nOutside) reduction(+:nCrossings)
     for (label i = 0; i < n0; ++i)
     {
         U_[i] += dtHalf*dUdt_[i];
-        const vector d(dtHalf*(U_[i] + dxsph_[i]));
+        const point x0(positions_[i]);
+        vector d(dtHalf*(U_[i] + dxsph_[i]));
         positions_[i] += d;
-        if (pressureFluidDensity_)
-        {
-            driftEps(i, d);
-        }
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);
         wallClear_[i] -= magD + wallDisp;
+
+        // Only a particle that may have reached a wall can have crossed it
+        if (wallClear_[i] <= 0 && keepOffWall(i, x0))
+        {
+            d = Zero;
+            ++nCrossings;
+        }
+        if (pressureFluidDensity_)
+        {
+            driftEps(i, d);
+        }
         if (hasDomain_ && !domain_.contains(positions_[i]))
         {
             ++nOutside;
@@ -1581,22 +1611,31 @@ void Foam::sphCloud::evolve()
     const label n = size();
     maxStep = 0;
 
-    #pragma omp parallel for schedule(static) if(parallel()) reduction(max:maxStep)
+    #pragma omp parallel for schedule(static) if(parallel()) \
+        reduction(max:maxStep) reduction(+:nCrossings)
     for (label i = 0; i < n; ++i)
     {
         rho_[i] += dt*drhodt_[i];
-        const vector d(dtHalf*(U_[i] + dxsphNew_[i]));
+        const point x0(positions_[i]);
+        vector d(dtHalf*(U_[i] + dxsphNew_[i]));
         positions_[i] += d;
-        if (pressureFluidDensity_)
-        {
-            driftEps(i, d);
-        }
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);
         wallClear_[i] -= magD;
+
+        if (wallClear_[i] <= 0 && keepOffWall(i, x0))
+        {
+            d = Zero;
+            ++nCrossings;
+        }
+        if (pressureFluidDensity_)
+        {
+            driftEps(i, d);
+        }
     }
     maxDisp_ += maxStep;
+    nWallCrossings_ += nCrossings;
     const double t4 = now();
 
     // Optional Shepard filter of the density, on the new positions

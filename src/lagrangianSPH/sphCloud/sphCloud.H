@@ -339,6 +339,9 @@ private:
             //- Steps whose time step the wall bound set (reported)
             label nWallLimited_;
 
+            //- Drifts through a wall undone by keepOffWall (reported)
+            label nWallCrossings_;
+
             //- Allowed range of rho/(eps rho0)
             scalar rhoRatioMin_;
             scalar rhoRatioMax_;
@@ -634,6 +637,14 @@ private:
         //- Bound on the displacement of the moving walls in this step
         scalar wallDisplacement() const;
 
+        //- Particle i drifted from x0 to its position: if that crossed a
+        //  wall (a step longer than the wall force's reach, which only a
+        //  non-physically fast particle takes), put it back at x0 with its
+        //  velocity relative to the wall reflected (elastic, as the
+        //  repulsive force would have been).  Thread-safe per particle.
+        //  \return whether it was put back
+        bool keepOffWall(const label i, const point& x0);
+
         //- Index of the first particle with a bad state, -1 if none
         label findBadParticle(const scalar dtHalf) const;
 
@@ -780,6 +791,9 @@ public:
 
             //- Particles removed so far for leaving the domain
             inline label nRemoved() const;
+
+            //- Drifts through a wall undone so far in this run
+            inline label nWallCrossings() const;
 
             //- Mass balance books
             const particleMassLedger& ledger() const

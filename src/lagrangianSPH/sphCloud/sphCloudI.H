@@ -296,6 +296,12 @@ inline Foam::label Foam::sphCloud::nRemoved() const
 }
 
 
+inline Foam::label Foam::sphCloud::nWallCrossings() const
+{
+    return nWallCrossings_;
+}
+
+
 inline const Foam::sphCloud::timings& Foam::sphCloud::timing() const
 {
     return timings_;

@@ -255,7 +255,8 @@ void Foam::sphCloud::report(Ostream& os) const
         << ", rho/(eps rho0) " << rMin << " .. " << rMax
         << ", deltaT " << time_.deltaTValue()
         << ", removed " << nRemoved_
-        << ", steps set by a wall contact " << nWallLimited_ << endl;
+        << ", steps set by a wall contact " << nWallLimited_
+        << ", drifts through a wall undone " << nWallCrossings_ << endl;
 }
 
 

@@ -569,4 +569,61 @@ TEST(sphCloud, wallContactTimeStepKeepsTheRebound)
 }
 
 
+TEST(sphCloud, driftThroughWallIsUndone)
+{
+    // A drift longer than the wall force's reach (which only a
+    // non-physically fast particle takes) would carry a particle through
+    // the wall, beyond which the repulsion pushes it further out and the
+    // fluid is lost.  The drift is undone and the velocity reflected, as
+    // the repulsive force would have done.
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "wallForce { D 2.25; }",
+                "min (0 0 0.02); max (0.01 0.01 0.03);"
+            )
+        )
+    );
+    sphTest::writeBoxStl
+    (
+        dir/"constant"/"triSurface"/"floor.stl",
+        point(-1, -1, -0.1),
+        point(1, 1, 0),
+        false
+    );
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls
+    (
+        sphTest::makeWalls(*runTime, "floor { file \"floor.stl\"; }")
+    );
+    sphCloud fluid(*runTime, *walls);
+    ASSERT_EQ(fluid.size(), 1);
+
+    // From z = 0.025 at 500 m/s with a fixed step of 1.5e-4 s: the first
+    // half drift (37.5 mm) ends 12.5 mm below the floor
+    const scalar v = 500;
+    fluid.U()[0] = vector(0, 0, -v);
+    fluid.updateRates();
+    for (label step = 0; step < 3; ++step)
+    {
+        runTime->setDeltaT(1.5e-4);
+        ++(*runTime);
+        fluid.evolve();
+        ASSERT_EQ(fluid.size(), 1);
+        EXPECT_GT(fluid.positions()[0].z(), 0) << "step " << step;
+    }
+    EXPECT_EQ(fluid.nWallCrossings(), 1);
+
+    // Back up at the speed it came (the floor's force acts within
+    // r0 = dx/2 = 5 mm only, and the particle stayed beyond it; three
+    // steps keep it inside the case's domain)
+    EXPECT_NEAR(fluid.U()[0].z(), v, 1e-9*v);
+    EXPECT_NEAR(fluid.positions()[0].z(), 0.025 + 2.5*1.5e-4*v, 1e-9);
+}
+
+
 // ************************************************************************* //

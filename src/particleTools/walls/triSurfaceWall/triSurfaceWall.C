@@ -382,6 +382,48 @@ Foam::point Foam::triSurfaceWall::bodyPoint
 }
 
 
+bool Foam::triSurfaceWall::findCrossing
+(
+    const point& start,
+    const point& end,
+    const label wallIndex,
+    wallContact& hit
+) const
+{
+    if (!active_)
+    {
+        return false;
+    }
+
+    const point sb(bodyPoint(start));
+    const pointIndexHit h(tree_->findLine(sb, bodyPoint(end)));
+    if (!h.hit())
+    {
+        return false;
+    }
+
+    // The face normal on the side the segment came from
+    vector n(faceNormals_[h.index()]);
+    if (((sb - h.hitPoint()) & n) < 0)
+    {
+        n = -n;
+    }
+    point q(h.hitPoint());
+    if (motionPtr_.valid())
+    {
+        q = T_.transformPoint(q);
+        n = T_.r().transform(n);
+    }
+
+    hit = wallContact
+    {
+        wallIndex, h.index(), q, n, mag(q - start), velocity(q),
+        wallContact::FACE
+    };
+    return true;
+}
+
+
 void Foam::triSurfaceWall::candidateFaces
 (
     const point& pb,

@@ -296,6 +296,19 @@ public:
                 const scalar fraction = 1
             ) const;
 
+            //- The first crossing of the segment start -> end (a drift)
+            //  with this wall at the current time: hit gets the crossing
+            //  point, the face normal turned towards start, the distance
+            //  from start and the wall velocity there.  Thread-safe.
+            //  \return whether the segment crosses the wall
+            bool findCrossing
+            (
+                const point& start,
+                const point& end,
+                const label wallIndex,
+                wallContact& hit
+            ) const;
+
             //- The point p in the body frame (fraction as findContacts)
             point bodyPoint(const point& p, const scalar fraction = 1) const;
 

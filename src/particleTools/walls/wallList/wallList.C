@@ -176,6 +176,31 @@ Foam::label Foam::wallList::findContacts
 }
 
 
+bool Foam::wallList::findCrossing
+(
+    const point& start,
+    const point& end,
+    wallContact& hit
+) const
+{
+    bool found = false;
+    wallContact c;
+    forAll(*this, walli)
+    {
+        if
+        (
+            operator[](walli).findCrossing(start, end, walli, c)
+         && (!found || c.distance < hit.distance)
+        )
+        {
+            hit = c;
+            found = true;
+        }
+    }
+    return found;
+}
+
+
 void Foam::wallList::writeVTK()
 {
     for (triSurfaceWall& w : *this)

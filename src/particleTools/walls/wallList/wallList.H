@@ -152,6 +152,17 @@ public:
             const scalar fraction = 1
         ) const;
 
+        //- The nearest crossing of the segment start -> end with the
+        //  active walls at the current time (see
+        //  triSurfaceWall::findCrossing).  Thread-safe.
+        //  \return whether any wall is crossed
+        bool findCrossing
+        (
+            const point& start,
+            const point& end,
+            wallContact& hit
+        ) const;
+
         //- Bounding box of the active walls at the current time
         inline const boundBox& bounds() const;
 
