@@ -5,11 +5,14 @@
 #   drumPostProcess.py: results of the drum separator from the logs of the
 #   particleMassFlow function object (postProcessing/massFlow/<t>/*.dat).
 #
-#     drumPostProcess.py [case]
+#     drumPostProcess.py [-label L] [-paper file.csv] [case]
 #         plots of one case in <case>/plots/: massInDrum.png (mass fed and
 #         in the drum against time, as the paper's figure for BS),
-#         massFlowRates.png (removal rates per zone and species); prints the
-#         final balance and the PET purity in the SRZ.
+#         massFlowRates.png (removal rates per zone and species),
+#         purity.png (PET purity in the SRZ against time: of all removed so
+#         far, and of what the last 5 s removed); prints the final balance
+#         and the PET purity in the SRZ.  With -paper, purity.png shows the
+#         paper's value for the case L (default: the case folder's name).
 #
 #     drumPostProcess.py -snapshot <time> [case]
 #         water, PET and PP of a time folder, plots/snapshot_<time>.png
@@ -225,7 +228,34 @@ def pyplot():
         return None
 
 
-def plotCase(caseDir, label=None):
+def recentPurity(d, span=5.0):
+    """PET purity (%) of what the SRZ received over the last span seconds,
+    at each row (nan before the log covers span, or without SRZ grains)"""
+    t = d["Time"]
+    pet, pp = d.get("PET_SRZ"), d.get("PP_SRZ")
+    out = np.full_like(t, np.nan)
+    if pet is None or pp is None:
+        return out
+    for k, tk in enumerate(t):
+        j = np.searchsorted(t, tk - span - 1e-9)
+        if tk - span < t[0] - 1e-9 or j >= k:
+            continue
+        dPet, dPp = pet[k] - pet[j], pp[k] - pp[j]
+        if dPet + dPp > 0:
+            out[k] = 100*dPet/(dPet + dPp)
+    return out
+
+
+def cumulativePurity(d):
+    pet, pp = d.get("PET_SRZ"), d.get("PP_SRZ")
+    if pet is None or pp is None:
+        return np.full_like(d["Time"], np.nan)
+    tot = pet + pp
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(tot > 0, 100*pet/np.where(tot > 0, tot, 1), np.nan)
+
+
+def plotCase(caseDir, label=None, paperFile=None):
     plt = pyplot()
     d = load(caseDir)
     label = label or os.path.basename(os.path.abspath(caseDir))
@@ -278,6 +308,26 @@ def plotCase(caseDir, label=None):
     a.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "massFlowRates.png"), dpi=110)
+    plt.close(fig)
+
+    # Purity against time: does the run reach a steady state?
+    fig, a = plt.subplots(figsize=(6.5, 4.2))
+    a.plot(t, cumulativePurity(d), c="tab:green",
+           label="all removed so far (the paper's measure)")
+    a.plot(t, recentPurity(d), c="tab:green", ls="--",
+           label="removed over the last 5 s")
+    paper = readPaper(paperFile).get(label)
+    if paper is not None:
+        a.axhline(paper, c="0.5", ls=":",
+                  label="paper, %s at 40 s: %g %%" % (label, paper))
+    a.set_xlabel("t (s)")
+    a.set_ylabel("PET purity in the SRZ (%)")
+    a.set_ylim(0, 105)
+    a.set_title("%s: PET purity in the SRZ" % label)
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "purity.png"), dpi=110)
     plt.close(fig)
     print("drumPostProcess: plots in %s" % out)
 
@@ -387,6 +437,13 @@ def main(argv):
             paperFile = argv[argv.index("-paper") + 1]
         study(studyDir, paperFile)
         return
+    label, paperFile = None, None
+    while len(argv) > 1 and argv[0] in ("-label", "-paper"):
+        if argv[0] == "-label":
+            label = argv[1]
+        else:
+            paperFile = argv[1]
+        argv = argv[2:]
     caseDir = argv[0] if argv else "."
     s = summary(caseDir)
     print("drumPostProcess: %s at t = %g s" % (caseDir, s["time"]))
@@ -395,7 +452,11 @@ def main(argv):
         if keys:
             print("    " + ", ".join("%s %.6g g" % (k, s[k]) for k in keys))
     print("    PET purity in the SRZ: %.2f %%" % s["purity_percent"])
-    plotCase(caseDir)
+    recent = recentPurity(load(caseDir))
+    if len(recent) and not np.isnan(recent[-1]):
+        print("    of what the SRZ received over the last 5 s: %.2f %%"
+              % recent[-1])
+    plotCase(caseDir, label, paperFile)
 
 
 if __name__ == "__main__":
