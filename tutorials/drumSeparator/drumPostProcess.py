@@ -255,6 +255,21 @@ def cumulativePurity(d):
         return np.where(tot > 0, 100*pet/np.where(tot > 0, tot, 1), np.nan)
 
 
+def dress(ax, ylabel, title, fontsize=8):
+    """Axis labels (time on x), title, legend and grid of one panel"""
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=fontsize)
+    ax.grid(alpha=0.3)
+
+
+def save(plt, fig, fileName):
+    fig.tight_layout()
+    fig.savefig(fileName, dpi=110)
+    plt.close(fig)
+
+
 def plotCase(caseDir, label=None, paperFile=None):
     plt = pyplot()
     d = load(caseDir)
@@ -272,11 +287,7 @@ def plotCase(caseDir, label=None, paperFile=None):
         if sp + "_fed" in d:
             a.plot(t, d[sp + "_fed"], c=c, ls="--", label=sp + " fed")
             a.plot(t, d[sp + "_inDrum"], c=c, label=sp + " in drum")
-    a.set_xlabel("t (s)")
-    a.set_ylabel("mass (g)")
-    a.set_title("%s: grains fed and in the drum" % label)
-    a.legend(fontsize=8)
-    a.grid(alpha=0.3)
+    dress(a, "mass (g)", "%s: grains fed and in the drum" % label)
     if "water_inDrum" in d:
         b.plot(t, d["water_inDrum"]/1000, c="tab:cyan", label="in drum")
         b.plot(t, (d["water_initial"] + d["water_fed"])/1000, c="k", ls="--",
@@ -285,14 +296,8 @@ def plotCase(caseDir, label=None, paperFile=None):
             if "water_" + z in d:
                 b.plot(t, d["water_" + z]/1000, c="tab:cyan", ls=ls,
                        label="removed " + z)
-        b.set_xlabel("t (s)")
-        b.set_ylabel("mass (kg)")
-        b.set_title("%s: water" % label)
-        b.legend(fontsize=8)
-        b.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "massInDrum.png"), dpi=110)
-    plt.close(fig)
+        dress(b, "mass (kg)", "%s: water" % label)
+    save(plt, fig, os.path.join(out, "massInDrum.png"))
 
     # Removal rates (paper: "mass flow rate of the separated particles")
     fig, a = plt.subplots(figsize=(6.5, 4.2))
@@ -301,14 +306,8 @@ def plotCase(caseDir, label=None, paperFile=None):
             key = "%s_%s_rate" % (sp, z)
             if key in d:
                 a.plot(t, d[key], c=c, ls=ls, label="%s %s" % (z, sp))
-    a.set_xlabel("t (s)")
-    a.set_ylabel("mass flow rate (g/s)")
-    a.set_title("%s: removal rates" % label)
-    a.legend(fontsize=8)
-    a.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "massFlowRates.png"), dpi=110)
-    plt.close(fig)
+    dress(a, "mass flow rate (g/s)", "%s: removal rates" % label)
+    save(plt, fig, os.path.join(out, "massFlowRates.png"))
 
     # Purity against time: does the run reach a steady state?
     fig, a = plt.subplots(figsize=(6.5, 4.2))
@@ -320,15 +319,9 @@ def plotCase(caseDir, label=None, paperFile=None):
     if paper is not None:
         a.axhline(paper, c="0.5", ls=":",
                   label="paper, %s at 40 s: %g %%" % (label, paper))
-    a.set_xlabel("t (s)")
-    a.set_ylabel("PET purity in the SRZ (%)")
     a.set_ylim(0, 105)
-    a.set_title("%s: PET purity in the SRZ" % label)
-    a.legend(fontsize=8)
-    a.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "purity.png"), dpi=110)
-    plt.close(fig)
+    dress(a, "PET purity in the SRZ (%)", "%s: PET purity in the SRZ" % label)
+    save(plt, fig, os.path.join(out, "purity.png"))
     print("drumPostProcess: plots in %s" % out)
 
 
@@ -397,14 +390,9 @@ def study(studyDir, paperFile):
                         ax.plot(d["Time"], d[k], c=c, ls=styles[i % 3],
                                 label="%s %s %s" % (lab, z, sp))
         for ax, z in zip(axes, ("SRZ", "FRZ")):
-            ax.set_xlabel("t (s)")
-            ax.set_ylabel("mass flow rate (g/s)")
-            ax.set_title("%s: removal in the %s" % (title, z))
-            ax.legend(fontsize=7)
-            ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(os.path.join(pdir, "family_%s.png" % key), dpi=110)
-        plt.close(fig)
+            dress(ax, "mass flow rate (g/s)",
+                  "%s: removal in the %s" % (title, z), fontsize=7)
+        save(plt, fig, os.path.join(pdir, "family_%s.png" % key))
 
     fig, a = plt.subplots(figsize=(8, 4.2))
     x = np.arange(len(labels))
@@ -419,9 +407,7 @@ def study(studyDir, paperFile):
     a.set_ylim(0, 105)
     a.legend(fontsize=8)
     a.grid(axis="y", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(pdir, "purity.png"), dpi=110)
-    plt.close(fig)
+    save(plt, fig, os.path.join(pdir, "purity.png"))
     print("drumPostProcess: plots in %s" % pdir)
 
 

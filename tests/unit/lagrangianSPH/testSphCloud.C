@@ -473,6 +473,49 @@ TEST(sphCloud, timeStepCriteria)
 namespace
 {
 
+//- One fluid particle at z = 0.025 over a plane floor at z = 0 (no
+//  gravity, no neighbours: the wall force alone), thrown down at speed v,
+//  with the given extra entries of sphProperties
+struct floorCase
+{
+    autoPtr<Time> runTime;
+    autoPtr<wallList> walls;
+    autoPtr<sphCloud> fluid;
+
+    floorCase(const std::string& extra, const scalar v)
+    {
+        const fileName dir
+        (
+            sphTest::makeCase
+            (
+                sphTest::fluidDict
+                (
+                    "cubicSpline",
+                    "wallForce { D 2.25; }\n" + extra,
+                    "min (0 0 0.02); max (0.01 0.01 0.03);"
+                )
+            )
+        );
+        sphTest::writeBoxStl
+        (
+            dir/"constant"/"triSurface"/"floor.stl",
+            point(-1, -1, -0.1),
+            point(1, 1, 0),
+            false
+        );
+        runTime = sphTest::makeTime(dir);
+        walls =
+            sphTest::makeWalls(*runTime, "floor { file \"floor.stl\"; }");
+        fluid.reset(new sphCloud(*runTime, *walls));
+        if (fluid->size() == 1)
+        {
+            fluid->U()[0] = vector(0, 0, -v);
+            fluid->updateRates();
+        }
+    }
+};
+
+
 //- Speed after one particle, thrown at 5 m/s onto a plane wall (no
 //  gravity, no neighbours: the wall force alone), has bounced back out of
 //  the wall's range, with the time step of maxDeltaT; also the smallest
@@ -484,37 +527,11 @@ scalar reboundSpeed
     scalar& dtMax
 )
 {
-    const fileName dir
-    (
-        sphTest::makeCase
-        (
-            sphTest::fluidDict
-            (
-                "cubicSpline",
-                "wallForce { D 2.25; }\n" + timeStep,
-                "min (0 0 0.02); max (0.01 0.01 0.03);"
-            )
-        )
-    );
-    sphTest::writeBoxStl
-    (
-        dir/"constant"/"triSurface"/"floor.stl",
-        point(-1, -1, -0.1),
-        point(1, 1, 0),
-        false
-    );
-    autoPtr<Time> runTime(sphTest::makeTime(dir));
-    autoPtr<wallList> walls
-    (
-        sphTest::makeWalls(*runTime, "floor { file \"floor.stl\"; }")
-    );
-    sphCloud fluid(*runTime, *walls);
-    EXPECT_EQ(fluid.size(), 1);
-
     // From z = 0.025, two centimetres above the force's range r0 = dx/2
-    const scalar v = 5;
-    fluid.U()[0] = vector(0, 0, -v);
-    fluid.updateRates();
+    floorCase c(timeStep, 5);
+    Time& runTime = *c.runTime;
+    sphCloud& fluid = *c.fluid;
+    EXPECT_EQ(fluid.size(), 1);
 
     dtMin = GREAT;
     dtMax = 0;
@@ -523,8 +540,8 @@ scalar reboundSpeed
         const scalar dt = fluid.maxDeltaT();
         dtMin = min(dtMin, dt);
         dtMax = max(dtMax, dt);
-        runTime->setDeltaT(dt);
-        ++(*runTime);
+        runTime.setDeltaT(dt);
+        ++runTime;
         fluid.evolve();
         if (fluid.U()[0].z() > 0 && fluid.positions()[0].z() > 0.0052)
         {
@@ -576,42 +593,17 @@ TEST(sphCloud, driftThroughWallIsUndone)
     // the wall, beyond which the repulsion pushes it further out and the
     // fluid is lost.  The drift is undone and the velocity reflected, as
     // the repulsive force would have done.
-    const fileName dir
-    (
-        sphTest::makeCase
-        (
-            sphTest::fluidDict
-            (
-                "cubicSpline",
-                "wallForce { D 2.25; }",
-                "min (0 0 0.02); max (0.01 0.01 0.03);"
-            )
-        )
-    );
-    sphTest::writeBoxStl
-    (
-        dir/"constant"/"triSurface"/"floor.stl",
-        point(-1, -1, -0.1),
-        point(1, 1, 0),
-        false
-    );
-    autoPtr<Time> runTime(sphTest::makeTime(dir));
-    autoPtr<wallList> walls
-    (
-        sphTest::makeWalls(*runTime, "floor { file \"floor.stl\"; }")
-    );
-    sphCloud fluid(*runTime, *walls);
-    ASSERT_EQ(fluid.size(), 1);
-
     // From z = 0.025 at 500 m/s with a fixed step of 1.5e-4 s: the first
     // half drift (37.5 mm) ends 12.5 mm below the floor
     const scalar v = 500;
-    fluid.U()[0] = vector(0, 0, -v);
-    fluid.updateRates();
+    floorCase c("", v);
+    Time& runTime = *c.runTime;
+    sphCloud& fluid = *c.fluid;
+    ASSERT_EQ(fluid.size(), 1);
     for (label step = 0; step < 3; ++step)
     {
-        runTime->setDeltaT(1.5e-4);
-        ++(*runTime);
+        runTime.setDeltaT(1.5e-4);
+        ++runTime;
         fluid.evolve();
         ASSERT_EQ(fluid.size(), 1);
         EXPECT_GT(fluid.positions()[0].z(), 0) << "step " << step;
