@@ -19,7 +19,8 @@
 #
 #     drumPostProcess.py -study <dir> [-paper file.csv]
 #         for the cases <dir>/<label> (BS, S1 ... S9): <dir>/purity.csv
-#         (label, purity_percent, the masses it comes from, paper's purity),
+#         (label, purity_percent, the masses it comes from, paper's purity,
+#         the solver's wall time),
 #         one plot of removal rates per parameter family (walls, omega,
 #         lifters, solid feed, water feed) and a purity bar chart beside
 #         the paper's values, in <dir>/plots/.
@@ -113,6 +114,29 @@ def col(d, name, default=None):
     raise KeyError(name)
 
 
+def wallTime(caseDir, log="log.dempsphFoam"):
+    """Wall time (s) of the solver runs appended to the case's log (a run
+    continued after a stop appends a segment): the sum over the segments
+    of the last progress report of each (to its last write time)"""
+    fileName = os.path.join(caseDir, log)
+    if not os.path.isfile(fileName):
+        return float("nan")
+    total, last = 0.0, 0.0
+    with open(fileName, errors="replace") as f:
+        for line in f:
+            if line.startswith("Starting time loop"):
+                total += last
+                last = 0.0
+            elif "wall time = " in line:
+                hms = line.split("wall time = ")[1].split()[0].split(":")
+                try:
+                    last = sum(float(v)*60**k
+                               for k, v in enumerate(reversed(hms)))
+                except ValueError:
+                    pass
+    return total + last
+
+
 def summary(caseDir):
     """Final masses (g) and purity of a case."""
     d = load(caseDir)
@@ -130,6 +154,7 @@ def summary(caseDir):
     mPp = last.get("PP_SRZ", float("nan"))
     s["purity_percent"] = 100*mPet/(mPet + mPp) if mPet + mPp > 0 \
         else float("nan")
+    s["wallTime"] = wallTime(caseDir)
     return s
 
 
@@ -355,7 +380,8 @@ def study(studyDir, paperFile):
     with open(out, "w") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["label", "purity_percent", "time_s"]
-                   + [k + "_g" for k in keys] + ["paper_purity_percent"])
+                   + [k + "_g" for k in keys]
+                   + ["paper_purity_percent", "wall_time_s"])
         for lab in labels:
             if lab not in results:
                 continue
@@ -364,7 +390,8 @@ def study(studyDir, paperFile):
             w.writerow([lab, "nan" if math.isnan(pur) else "%.2f" % pur,
                         "%g" % r["time"]]
                        + ["%.6g" % r.get(k, float("nan")) for k in keys]
-                       + ["%g" % paper[lab] if lab in paper else ""])
+                       + ["%g" % paper[lab] if lab in paper else "",
+                          "%.0f" % r["wallTime"]])
     print("drumPostProcess: %s" % out)
     with open(out) as f:
         for line in f:
@@ -438,6 +465,7 @@ def main(argv):
         if keys:
             print("    " + ", ".join("%s %.6g g" % (k, s[k]) for k in keys))
     print("    PET purity in the SRZ: %.2f %%" % s["purity_percent"])
+    print("    wall time of the solver: %.0f s" % s["wallTime"])
     recent = recentPurity(load(caseDir))
     if len(recent) and not np.isnan(recent[-1]):
         print("    of what the SRZ received over the last 5 s: %.2f %%"

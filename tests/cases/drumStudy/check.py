@@ -160,6 +160,8 @@ for r in table[1:]:
           and float(row["paper_purity_percent"]) == float(paper[lab]),
           "%s: the paper's purity %s beside it" % (lab, paper.get(lab)))
     fed[lab] = last["water_fed"]
+    wall = float(row.get("wall_time_s", "nan"))
+    check(wall > 0, "%s: the solver's wall time %s s reported" % (lab, wall))
 
 # Chunks at 0.1 and 0.19 s of rate x 0.09 s each (27 g in S1), kept to the
 # rate within a particle (0.78 g at h = 12 mm): S9 feeds twice the water
