@@ -691,12 +691,20 @@ void Foam::demCloud::remove()
     }
 
     DynamicList<label> keep(n);
+    label nOut = 0;
     for (label i = 0; i < n; ++i)
     {
         label slot = zoneOf_[i];
         if (slot < 0 && !domain_.contains(x_[i]))
         {
             slot = zones.outOfDomain();
+            // Where and how fast: an opening or a leak in the walls
+            if (nOut++ < 10)
+            {
+                Info<< "grains: particle " << id_[i]
+                    << " left the domain at " << x_[i] << " with U "
+                    << U_[i] << " at time " << time_.timeName() << endl;
+            }
         }
 
         if (slot < 0)

@@ -563,6 +563,14 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
             if (hasDomain_ && !domain_.contains(positions_[i]))
             {
                 ledger_->recordRemoved(zones_.outOfDomain(), 0, mass_[i]);
+                // Where and how fast: an opening or a leak in the walls
+                if (nOut < 10)
+                {
+                    Info<< "fluid: particle " << ids_[i]
+                        << " left the domain at " << positions_[i]
+                        << " with U " << U_[i] << " at time "
+                        << time_.timeName() << endl;
+                }
                 ++nOut;
             }
             else if (zones && zone_[i] >= 0)
