@@ -399,6 +399,9 @@ def build(p):
     # Remove zones
     SRZ = ((xl0, yFloor, zl0 + t), (xl1, yTop, zl1 - t))
     FRZ = ((-R, -1.2*R, -1.2*R), (-0.005, 1.2*R, 1.2*R))
+    # Beyond the feed end: what splashes out through the feed window (a
+    # real loss of the machine, booked apart from leaks out of the domain)
+    spill = ((L + 0.005, -1.2*R, -1.2*R), (L + R, 1.2*R, 1.2*R))
     domain = ((-R - 0.01, -half - 0.01, -half - 0.01),
               (L + 0.1*R, half + 0.01, half + 0.01))
 
@@ -563,7 +566,8 @@ def build(p):
         "prefillLevel": level,
         "prefillLattice": nLattice,
         "prefillLatticeVolume": nLattice*dx**3,
-        "SRZ": SRZ, "FRZ": FRZ, "domain": domain, "feed": feed,
+        "SRZ": SRZ, "FRZ": FRZ, "spill": spill, "domain": domain,
+        "feed": feed,
         "lifterTipRadius": rTip,
         "launder": ((xl0, yFloor - t, zl0), (xl1, yTop, zl1)),
         "separatingWallZ": zw,
@@ -646,7 +650,7 @@ def writeGeometryDict(fileName, p, g, endTime):
     w(i + "waterChunkVolume %.9g;  // m3 per chunk\n"
       % (p["waterFeedRate"]*p["feedInterval"]))
     w("\n" + i + "// Remove zones, domain box, feed box\n")
-    for key in ("SRZ", "FRZ", "domain", "feed"):
+    for key in ("SRZ", "FRZ", "spill", "domain", "feed"):
         w(i + "%-15s %s;\n" % (key + "Min", vec(g[key][0])))
         w(i + "%-15s %s;\n" % (key + "Max", vec(g[key][1])))
     w("\n" + i + "// Prefill (constant/triSurface/prefill.stl)\n")

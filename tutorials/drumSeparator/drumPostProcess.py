@@ -145,8 +145,8 @@ def summary(caseDir):
     last = {k: v[-1] for k, v in d.items()}
     s = {"time": last["Time"]}
     for sp in ("PET", "PP", "water"):
-        for what in ("initial", "fed", "inDrum", "SRZ", "FRZ", "outOfDomain",
-                     "domain"):
+        for what in ("initial", "fed", "inDrum", "SRZ", "FRZ", "spill",
+                     "outOfDomain", "domain"):
             key = sp + "_" + what
             if key in last:
                 s[key] = last[key]
@@ -375,7 +375,8 @@ def study(studyDir, paperFile):
 
     keys = ["PET_SRZ", "PP_SRZ", "PET_FRZ", "PP_FRZ", "PET_fed", "PP_fed",
             "PET_inDrum", "PP_inDrum", "water_initial", "water_fed",
-            "water_inDrum", "water_SRZ", "water_FRZ"]
+            "water_inDrum", "water_SRZ", "water_FRZ", "water_spill",
+            "water_outOfDomain"]
     out = os.path.join(studyDir, "purity.csv")
     with open(out, "w") as f:
         w = csv.writer(f, lineterminator="\n")
