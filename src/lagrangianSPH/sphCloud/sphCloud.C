@@ -27,6 +27,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "threadBuffers.H"
 #include "checkKeywords.H"
 #include "cubicSpline.H"
 #include "wendlandC2.H"
@@ -909,14 +910,7 @@ void Foam::sphCloud::addWallForces()
     const scalar r0 = wallForce_->range();
     const scalar queryR = r0 + wallSkin_;
 
-    label nThreads = 1;
-    #ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-    #endif
-    if (contactBuffers_.size() < nThreads)
-    {
-        contactBuffers_.setSize(nThreads);
-    }
+    threadBuffers(contactBuffers_);
 
     // Largest contact stiffness (sum over a particle's contacts, as the
     // forces add): the wall's time-step bound, see wallDeltaT

@@ -151,6 +151,12 @@ public:
         template<class Visitor>
         inline void forAllCandidates(const point& p, Visitor&& f) const;
 
+        //- The same candidates as ranges of sortedIndices(): f(begin, end)
+        //  for each row of cells around p (the points sortedIndices()[n],
+        //  begin <= n < end), in the order of forAllCandidates
+        template<class Visitor>
+        inline void forAllCandidateRanges(const point& p, Visitor&& f) const;
+
         //- Call f(j, d, dSqr) for every binned point j with
         //  |points[j] - p| < radius (radius <= cellSize), where
         //  d = p - points[j]

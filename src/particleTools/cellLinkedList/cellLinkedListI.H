@@ -91,7 +91,7 @@ inline const Foam::labelList& Foam::cellLinkedList::pointCell() const
 
 
 template<class Visitor>
-inline void Foam::cellLinkedList::forAllCandidates
+inline void Foam::cellLinkedList::forAllCandidateRanges
 (
     const point& p,
     Visitor&& f
@@ -116,14 +116,30 @@ inline void Foam::cellLinkedList::forAllCandidates
         {
             // Cells i0..i1 are contiguous in sorted_: one range
             const label row = nCells_.x()*(j + nCells_.y()*k);
-            const label begin = cellStart_[row + i0];
-            const label end = cellStart_[row + i1 + 1];
+            f(cellStart_[row + i0], cellStart_[row + i1 + 1]);
+        }
+    }
+}
+
+
+template<class Visitor>
+inline void Foam::cellLinkedList::forAllCandidates
+(
+    const point& p,
+    Visitor&& f
+) const
+{
+    forAllCandidateRanges
+    (
+        p,
+        [&](const label begin, const label end)
+        {
             for (label n = begin; n < end; ++n)
             {
                 f(sorted_[n]);
             }
         }
-    }
+    );
 }
 
 

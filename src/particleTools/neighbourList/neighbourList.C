@@ -26,62 +26,116 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourList.H"
+#include "threadBuffers.H"
+#include <algorithm>
+#include <cstdint>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
 
-// Two passes over the same candidates (count, then fill) keep the build
-// allocation-free and the order independent of the threads
-template<class Test>
+// One pass over the candidates of each query point, in a contiguous block
+// of query points per thread, into per-thread buffers that are then copied
+// in thread order: the lists are those of a serial build for any thread
+// count.  The binned points are read in cell order (a copy made per
+// build), so the candidate loops stream memory instead of gathering.
+// Storage (buffers, copy, lists) only grows.
 void buildLists
 (
     const Foam::cellLinkedList& cll,
+    const Foam::UList<Foam::point>& points,
     const Foam::UList<Foam::point>& queryPoints,
     const Foam::label nQuery,
+    const Foam::scalar radius,
+    const bool self,
     Foam::labelList& start,
     Foam::labelList& neighbours,
-    const Test& accept
+    Foam::List<Foam::point>& sortedPoints,
+    Foam::List<Foam::DynamicList<Foam::label>>& buffers
 )
 {
     using namespace Foam;
 
+    const scalar rSqr = radius*radius;
+    const labelList& sorted = cll.sortedIndices();
+    const label nBinned = sorted.size();
+    if (sortedPoints.size() < nBinned)
+    {
+        sortedPoints.setSize(label(1.2*nBinned) + 16);
+    }
+
+    const label nThreads = threadBuffers(buffers);
+
     start.setSize(nQuery + 1);
     start[0] = 0;
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nQuery; ++i)
+    if (!nQuery)
     {
-        label n = 0;
-        cll.forAllCandidates
-        (
-            queryPoints[i],
-            [&](const label j) { if (accept(i, j)) { ++n; } }
-        );
-        start[i + 1] = n;
+        // Nothing to find (and cll may still hold an earlier binning)
+        return;
     }
 
-    for (label i = 0; i < nQuery; ++i)
+    #pragma omp parallel num_threads(nThreads)
     {
-        start[i + 1] += start[i];
-    }
+        label t = 0, nt = 1;
+        #ifdef _OPENMP
+        t = omp_get_thread_num();
+        nt = omp_get_num_threads();
+        #endif
 
-    // Grow only: a shrinking cloud keeps its storage
-    if (neighbours.size() < start[nQuery])
-    {
-        neighbours.setSize(label(1.2*start[nQuery]) + 16);
-    }
+        #pragma omp for schedule(static)
+        for (label n = 0; n < nBinned; ++n)
+        {
+            sortedPoints[n] = points[sorted[n]];
+        }
 
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nQuery; ++i)
-    {
-        label n = start[i];
-        cll.forAllCandidates
-        (
-            queryPoints[i],
-            [&](const label j) { if (accept(i, j)) { neighbours[n++] = j; } }
-        );
+        const label q0 = label((int64_t(nQuery)*t)/nt);
+        const label q1 = label((int64_t(nQuery)*(t + 1))/nt);
+        DynamicList<label>& buf = buffers[t];
+        buf.clear();
+
+        for (label i = q0; i < q1; ++i)
+        {
+            const point& q = queryPoints[i];
+            const label n0 = buf.size();
+            cll.forAllCandidateRanges
+            (
+                q,
+                [&](const label b, const label e)
+                {
+                    for (label n = b; n < e; ++n)
+                    {
+                        if (magSqr(q - sortedPoints[n]) < rSqr)
+                        {
+                            const label j = sorted[n];
+                            if (!self || j != i)
+                            {
+                                buf.append(j);
+                            }
+                        }
+                    }
+                }
+            );
+            start[i + 1] = buf.size() - n0;
+        }
+
+        #pragma omp barrier
+        #pragma omp single
+        {
+            for (label i = 0; i < nQuery; ++i)
+            {
+                start[i + 1] += start[i];
+            }
+            if (neighbours.size() < start[nQuery])
+            {
+                neighbours.setSize(label(1.2*start[nQuery]) + 16);
+            }
+        }
+
+        std::copy(buf.cbegin(), buf.cend(), neighbours.begin() + start[q0]);
     }
 }
 
@@ -107,19 +161,10 @@ void Foam::neighbourList::build
     const scalar radius
 )
 {
-    const scalar rSqr = radius*radius;
-
     buildLists
     (
-        cll,
-        points,
-        nQuery,
-        start_,
-        neighbours_,
-        [&](const label i, const label j)
-        {
-            return i != j && magSqr(points[i] - points[j]) < rSqr;
-        }
+        cll, points, points, nQuery, radius, true,
+        start_, neighbours_, sortedPoints_, buffers_
     );
 }
 
@@ -132,19 +177,10 @@ void Foam::neighbourList::buildCross
     const scalar radius
 )
 {
-    const scalar rSqr = radius*radius;
-
     buildLists
     (
-        cll,
-        queryPoints,
-        queryPoints.size(),
-        start_,
-        neighbours_,
-        [&](const label i, const label j)
-        {
-            return magSqr(queryPoints[i] - points[j]) < rSqr;
-        }
+        cll, points, queryPoints, queryPoints.size(), radius, false,
+        start_, neighbours_, sortedPoints_, buffers_
     );
 }
 

@@ -42,7 +42,16 @@ Description
       - cross: for each point of a query set, every binned point of
                another set within the radius (grain - fluid coupling).
 
-    Storage is reused between builds.
+    A build is one pass over the candidates of each query point: each
+    thread takes a contiguous block of query points into its own buffer,
+    and the buffers are copied in thread order, so the lists do not depend
+    on the thread count.  The binned points are read in cell order (a copy
+    made per build), so the candidate loops stream memory instead of
+    gathering (8000 grains and 8000 fluid queries at the drum's density,
+    417 000 pairs: 14.7 ms of CPU per build with two passes over gathered
+    points, 9.8 ms now, one thread; the drum's coupling as a whole took
+    10 % less, with bit-identical results).  Storage is reused between
+    builds.
 
 SourceFiles
     neighbourList.C
@@ -54,6 +63,7 @@ SourceFiles
 #define neighbourList_H
 
 #include "cellLinkedList.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,6 +83,11 @@ class neighbourList
 
         //- Neighbour indices, CSR
         labelList neighbours_;
+
+        //- Work space of a build: the binned points in cell order, one
+        //  buffer of neighbours per thread
+        List<point> sortedPoints_;
+        List<DynamicList<label>> buffers_;
 
 
 public:

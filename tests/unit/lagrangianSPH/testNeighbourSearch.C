@@ -39,6 +39,9 @@ Description
 #include "sphTestCase.H"
 #include "SortableList.H"
 #include <random>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace Foam;
 
@@ -211,6 +214,49 @@ TEST(neighbourList, crossListMatchesBruteForce)
             nl.begin(i)));
         EXPECT_EQ(sortedList(mine), bruteNeighbours(fluid, grains[i], r, -1));
     }
+}
+
+
+TEST(neighbourList, listsDoNotDependOnTheThreadCount)
+{
+    // Each thread fills its own buffer for a block of query points and
+    // the buffers are joined in thread order: the lists (their order too)
+    // must be those of a serial build, for self and cross lists
+    #ifdef _OPENMP
+    const pointField pts(randomPoints(3000, 5));
+    const pointField queries(randomPoints(700, 6));
+    const scalar r = 0.04;
+    cellLinkedList cll(r);
+    cll.build(pts);
+
+    const int nMax = omp_get_max_threads();
+    labelList self1, start1, cross1, crossStart1;
+    for (const int nt : {1, 2, 3, 5})
+    {
+        omp_set_num_threads(nt);
+        neighbourList nl, nc;
+        nl.build(cll, pts, 2500, r);
+        nc.buildCross(cll, pts, queries, r);
+        const labelList self(SubList<label>(nl.neighbours(), nl.nPairs()));
+        const labelList cross(SubList<label>(nc.neighbours(), nc.nPairs()));
+        if (nt == 1)
+        {
+            self1 = self;
+            start1 = nl.start();
+            cross1 = cross;
+            crossStart1 = nc.start();
+            EXPECT_GT(self1.size(), 10000);
+            continue;
+        }
+        EXPECT_EQ(self, self1) << nt << " threads";
+        EXPECT_EQ(nl.start(), start1) << nt << " threads";
+        EXPECT_EQ(cross, cross1) << nt << " threads";
+        EXPECT_EQ(nc.start(), crossStart1) << nt << " threads";
+    }
+    omp_set_num_threads(nMax);
+    #else
+    GTEST_SKIP() << "built without OpenMP";
+    #endif
 }
 
 
