@@ -690,7 +690,8 @@ void Foam::demCloud::remove()
         }
     }
 
-    DynamicList<label> keep(n);
+    DynamicList<label>& keep = keep_;
+    keep.clear();
     label nOut = 0;
     for (label i = 0; i < n; ++i)
     {

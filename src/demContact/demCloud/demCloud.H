@@ -293,6 +293,9 @@ private:
             //- Zone of each grain (work)
             labelList zoneOf_;
 
+            //- Grains kept by remove() (work, reused every step)
+            DynamicList<label> keep_;
+
 
         // Statistics of the last force evaluation
 
