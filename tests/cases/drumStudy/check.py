@@ -184,4 +184,7 @@ for p in ("purity.png", "family_walls.png", "family_lifters.png",
 if failures:
     print("FAIL %d checks: %s" % (len(failures), "; ".join(failures)))
     sys.exit(1)
-print("PASS")
+print("PASS Allrun-study -test: %d cases, each varies its own parameter and"
+      " regenerates its geometry, purity.csv matches the logs, S9 feeds %.3f"
+      " times S1's water, plots written"
+      % (len(labels), fed["S9"]/fed["S1"] if fed.get("S1") else float("nan")))
