@@ -104,18 +104,84 @@ void Foam::demSphCoupling::write() const
 template<class Kernel>
 void Foam::demSphCoupling::exchange(const Kernel& kernel)
 {
-    exchange_.compute
-    (
-        kernel, epsMin_, force_,
-        fluid_.positions(), Vf_, fluid_.U(),
-        grains_.positions(), grains_.d(), grains_.U(),
-        fluid_.eps(), fluid_.fInt(), grains_.fExt()
-    );
+    const wallList& walls = grains_.walls();
+
+    if (openFractionAtWalls_ && walls.size())
+    {
+        // Open fraction of the kernel at x: the nearest wall within the
+        // support cuts it (a corner's second wall is not counted)
+        const kernelWallShare& share = wallShare_;
+        const scalar R = share.support();
+        auto openFraction = [&walls, &share, R](const point& x)
+        {
+            return 1 - share(walls.nearestDistance(x, R));
+        };
+
+        exchange_.compute
+        (
+            kernel, epsMin_, force_, openFraction,
+            fluid_.positions(), Vf_, fluid_.U(),
+            grains_.positions(), grains_.d(), grains_.U(),
+            fluid_.eps(), fluid_.fInt(), grains_.fExt()
+        );
+    }
+    else
+    {
+        exchange_.compute
+        (
+            kernel, epsMin_, force_,
+            fluid_.positions(), Vf_, fluid_.U(),
+            grains_.positions(), grains_.d(), grains_.U(),
+            fluid_.eps(), fluid_.fInt(), grains_.fExt()
+        );
+    }
     exchange_.fluidFractionGradient
     (
         kernel, epsMin_, fluid_.positions(), grains_.positions(),
         fluid_.eps(), fluid_.gradEps()
     );
+}
+
+
+Foam::grainFluidForce Foam::demSphCoupling::readForce() const
+{
+    const word law
+    (
+        dict_.getOrDefault<word>("wetness", "submergedFraction")
+    );
+
+    if (law == "submergedFraction")
+    {
+        for (const word key : {"shepardDry", "shepardWet"})
+        {
+            if (dict_.found(key, keyType::LITERAL))
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "'" << key << "' belongs to 'wetness shepardRamp'"
+                    << " and has no effect with 'wetness " << law
+                    << "' in " << dict_.name() << exit(FatalIOError);
+            }
+        }
+        return grainFluidForce
+        (
+            drag_(), fluid_.rho0(), fluid_.nu(), fluid_.g(), wallShare_
+        );
+    }
+    if (law == "shepardRamp")
+    {
+        return grainFluidForce
+        (
+            drag_(), fluid_.rho0(), fluid_.nu(), fluid_.g(),
+            readBounded(dict_, "shepardDry", 0.2, 0, 1),
+            readBounded(dict_, "shepardWet", 0.8, 0, 1)
+        );
+    }
+
+    FatalIOErrorInFunction(dict_)
+        << "unknown 'wetness " << law << "' in " << dict_.name()
+        << ": valid are submergedFraction, shepardRamp" << exit(FatalIOError);
+
+    return grainFluidForce(drag_(), 0, 0, Zero);
 }
 
 
@@ -144,16 +210,13 @@ Foam::demSphCoupling::demSphCoupling
     ),
     drag_(dragModel::New(dict_)),
     epsMin_(readBounded(dict_, "epsMin", 0.3, 0, 1)),
-    force_
-    (
-        drag_(),
-        fluid.rho0(),
-        fluid.nu(),
-        fluid.g(),
-        readBounded(dict_, "shepardDry", 0.2, 0, 1),
-        readBounded(dict_, "shepardWet", 0.8, 0, 1)
-    ),
+    wallShare_(fluid.kernel()),
+    force_(readForce()),
     writeFields_(dict_.getOrDefault<bool>("writeFields", true)),
+    openFractionAtWalls_
+    (
+        dict_.getOrDefault<bool>("openFractionAtWalls", true)
+    ),
     exchange_(),
     Vf_(),
     holdFluidDensity_(dict_.getOrDefault<bool>("holdFluidDensity", true)),
@@ -167,8 +230,8 @@ Foam::demSphCoupling::demSphCoupling
     {
         DynamicList<word> valid
         ({
-            "dragModel", "epsMin", "shepardDry", "shepardWet", "writeFields",
-            "holdFluidDensity"
+            "dragModel", "epsMin", "wetness", "shepardDry", "shepardWet",
+            "writeFields", "holdFluidDensity", "openFractionAtWalls"
         });
         const wordList models
         (
@@ -183,10 +246,18 @@ Foam::demSphCoupling::demSphCoupling
 
     Info<< "DEM-SPH coupling: drag " << drag_->type()
         << ", epsMin " << epsMin_
-        << ", Shepard sum dry/wet " << force_.shepardDry() << "/"
-        << force_.shepardWet()
+        << ", wetness "
+        << (force_.submergedFraction() ? "submergedFraction" : "shepardRamp");
+    if (!force_.submergedFraction())
+    {
+        Info<< " (Shepard sum dry/wet " << force_.shepardDry() << "/"
+            << force_.shepardWet() << ")";
+    }
+    Info
         << ", kernel support " << fluid.kernel().support()
-        << ", holdFluidDensity " << Switch(holdFluidDensity_) << nl << endl;
+        << ", holdFluidDensity " << Switch(holdFluidDensity_)
+        << ", openFractionAtWalls " << Switch(openFractionAtWalls_)
+        << nl << endl;
 
     // A new fluid lattice through the grains (initialFluid
     // fluidFractionFromGrains): mass and density times eps_a, so that the

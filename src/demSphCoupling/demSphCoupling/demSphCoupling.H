@@ -47,7 +47,10 @@ Description
 
     V_a = m_a/rhoBar_a, W the fluid's kernel.  Grains near the free surface
     get a fraction w of the force from the Shepard sum S_i = sum_a V_a W_ai
-    (see grainFluidForce): dry grains (S_i < shepardDry) exchange nothing.
+    (see grainFluidForce): by default the submerged volume fraction of the
+    sphere under a plane surface that gives this S_i (wetness
+    submergedFraction), or a linear ramp of S_i (wetness shepardRamp).  Dry
+    grains (w = 0) exchange nothing.
     The numerics live in demSphInteraction (plain arrays, tested alone).
 
     update() is called once per fluid step, after ++runTime and before
@@ -66,8 +69,10 @@ Usage
     \verbatim
         dragModel       diFelice;   // diFelice | schillerNaumann | stokes
         epsMin          0.3;        // optional, floor of the fluid fraction
-        shepardDry      0.2;        // optional, dry below this Shepard sum
-        shepardWet      0.8;        // optional, fully immersed above it
+        wetness         submergedFraction;  // optional, or shepardRamp
+        shepardDry      0.2;        // shepardRamp only, dry below this S
+        shepardWet      0.8;        // shepardRamp only, wet above it
+        openFractionAtWalls true;   // optional, see below
         writeFields     true;       // optional, fields in <time>/coupling
         holdFluidDensity true;      // optional, see below
     \endverbatim
@@ -88,6 +93,14 @@ Usage
     the drag as eps^(1 - chi) (chi up to 3.7) and the fluid's equation of
     state as 1/eps.  The floor 0.3 bounds both (0.3^-2.7 = 26).
 
+    openFractionAtWalls (default true): the wetness of a grain near the
+    grains' walls is taken of S_i divided by the open fraction of its kernel,
+    1 - gamma(d) at the nearest wall's distance d (kernelWallShare; one
+    wall query of the kernel support, only for grains whose wetness it can
+    change).  Without it a grain under water on a wall gets about half its
+    buoyancy (S_i ~ 1/2 there): measured in the drum separator, PP grains
+    on the shell felt 0.67 of their buoyancy and stayed down.
+
     With writeFields, at write times the grain-side state of the exchange
     (of the step's start) goes to <time>/coupling/: eps, Uf (fluid velocity
     at the grain), Fint (force on the grain), wetness, in the grains'
@@ -107,6 +120,7 @@ SourceFiles
 #include "dragModel.H"
 #include "grainFluidForce.H"
 #include "demSphInteraction.H"
+#include "kernelWallShare.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -143,11 +157,18 @@ class demSphCoupling
         //- Floor of the fluid fraction
         const scalar epsMin_;
 
+        //- Share of the fluid's kernel beyond a plane (walls, the free
+        //  surface)
+        const kernelWallShare wallShare_;
+
         //- Force on one grain
         const grainFluidForce force_;
 
         //- Write <time>/coupling/* at write times
         const bool writeFields_;
+
+        //- Correct the wetness for the walls' cut of the kernel
+        const bool openFractionAtWalls_;
 
         //- The exchange on plain arrays (owns the neighbour search)
         demSphInteraction exchange_;
@@ -185,6 +206,9 @@ class demSphCoupling
             const scalar lower,
             const scalar upper
         );
+
+        //- The force on one grain with the wetness law of the dictionary
+        grainFluidForce readForce() const;
 
         //- The exchange of the current state (no timing, no output)
         void compute();

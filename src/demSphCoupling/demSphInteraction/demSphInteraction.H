@@ -37,7 +37,10 @@ Description
             eps_i = sum_a eps_a V_a W_ai / S_i
             u_i   = sum_a u_a V_a W_ai / S_i
       - interaction force on the grain (grainFluidForce):
-            F_i = w(S_i) (F_D/eps_i - V_i rho_f g)
+            F_i = w(S_i/o_i) (F_D/eps_i - V_i rho_f g)
+        with o_i in [1/2, 1] the open fraction of the grain's kernel that
+        the walls leave (1 - kernelWallShare of the nearest wall), given by
+        the caller and asked only where it can change w
       - its reaction on the fluid:
             f_a = - sum_i V_a W_ai / S_i F_i
 
@@ -172,6 +175,28 @@ public:
             UList<vector>& Fg
         );
 
+        //- Exchange as above, near walls: openFraction(x) in [1/2, 1] is
+        //  the share of a kernel at x that the walls leave open; called
+        //  from OpenMP threads (must be thread-safe) and only for grains
+        //  whose wetness it can change (grainFluidForce::needsOpenFraction)
+        template<class Kernel, class OpenFraction>
+        void compute
+        (
+            const Kernel& kernel,
+            const scalar epsMin,
+            const grainFluidForce& force,
+            const OpenFraction& openFraction,
+            const UList<point>& xf,
+            const UList<scalar>& Vf,
+            const UList<vector>& Uf,
+            const UList<point>& xg,
+            const UList<scalar>& dg,
+            const UList<vector>& Ug,
+            UList<scalar>& epsf,
+            UList<vector>& fInt,
+            UList<vector>& Fg
+        );
+
 
         //- Gradient of the fluid fraction at the fluid particles of the
         //  last compute, grad eps_a = -sum_i V_i grad_a W_ai (zero where
@@ -191,7 +216,8 @@ public:
 
         // Results at the grains of the last compute
 
-            //- Shepard sums S_i
+            //- Shepard sums S_i, divided by the open fraction o_i where
+            //  it was asked (what the wetness is taken of)
             const UList<scalar>& shepardSum() const
             {
                 return S_;

@@ -48,6 +48,33 @@ void Foam::demSphInteraction::compute
     UList<vector>& Fg
 )
 {
+    // No walls: every kernel is open
+    compute
+    (
+        kernel, epsMin, force, [](const point&) { return scalar(1); },
+        xf, Vf, Uf, xg, dg, Ug, epsf, fInt, Fg
+    );
+}
+
+
+template<class Kernel, class OpenFraction>
+void Foam::demSphInteraction::compute
+(
+    const Kernel& kernel,
+    const scalar epsMin,
+    const grainFluidForce& force,
+    const OpenFraction& openFraction,
+    const UList<point>& xf,
+    const UList<scalar>& Vf,
+    const UList<vector>& Uf,
+    const UList<point>& xg,
+    const UList<scalar>& dg,
+    const UList<vector>& Ug,
+    UList<scalar>& epsf,
+    UList<vector>& fInt,
+    UList<vector>& Fg
+)
+{
     const label nf = xf.size();
     const label ng = xg.size();
     const scalar radius = kernel.support();
@@ -171,8 +198,11 @@ void Foam::demSphInteraction::compute
             US += VW*Uf[a];
         }
 
-        S_[i] = S;
-        wet_[i] = force.wetness(S);
+        // A wall's cut of the kernel is no lack of fluid (Shepard sum of
+        // the open part); interpolations stay normalised by S itself
+        S_[i] =
+            force.needsOpenFraction(S, dg[i]) ? S/openFraction(xg[i]) : S;
+        wet_[i] = force.wetness(S_[i], dg[i]);
 
         if (wet_[i] > 0)
         {

@@ -45,7 +45,8 @@ inline Foam::grainFluidForce::grainFluidForce
     nu_(nu),
     g_(g),
     shepardDry_(shepardDry),
-    shepardWet_(shepardWet)
+    shepardWet_(shepardWet),
+    surface_(nullptr)
 {
     if (!(shepardDry_ > 0 && shepardWet_ > shepardDry_))
     {
@@ -53,6 +54,31 @@ inline Foam::grainFluidForce::grainFluidForce
             << "need 0 < shepardDry < shepardWet, got shepardDry "
             << shepardDry_ << ", shepardWet " << shepardWet_
             << exit(FatalError);
+    }
+}
+
+
+inline Foam::grainFluidForce::grainFluidForce
+(
+    const dragModel& drag,
+    const scalar rhoF,
+    const scalar nu,
+    const vector& g,
+    const kernelWallShare& surface
+)
+:
+    drag_(drag),
+    rhoF_(rhoF),
+    nu_(nu),
+    g_(g),
+    shepardDry_(0),
+    shepardWet_(1),
+    surface_(&surface)
+{
+    if (!(surface.support() > 0))
+    {
+        FatalErrorInFunction
+            << "submergedFraction wetness needs a kernel" << exit(FatalError);
     }
 }
 
@@ -95,10 +121,68 @@ inline Foam::scalar Foam::grainFluidForce::shepardWet() const
 }
 
 
+inline bool Foam::grainFluidForce::submergedFraction() const
+{
+    return surface_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::drySum(const scalar d) const
+{
+    return surface_ ? (*surface_)(0.5*d) : shepardDry_;
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::wetSum(const scalar d) const
+{
+    return surface_ ? 1 - (*surface_)(0.5*d) : shepardWet_;
+}
+
+
 inline Foam::scalar Foam::grainFluidForce::wetness(const scalar S) const
 {
     const scalar w = (S - shepardDry_)/(shepardWet_ - shepardDry_);
     return w < 0 ? 0 : (w > 1 ? 1 : w);
+}
+
+
+inline Foam::scalar Foam::grainFluidForce::wetness
+(
+    const scalar S,
+    const scalar d
+) const
+{
+    if (!surface_)
+    {
+        return wetness(S);
+    }
+
+    // Depth of the centre under a plane surface with this Shepard sum
+    const scalar r = 0.5*d;
+    const kernelWallShare& gamma = *surface_;
+    if (S <= gamma(r))
+    {
+        return 0;
+    }
+    if (S >= 1 - gamma(r))
+    {
+        return 1;
+    }
+    const scalar z = S >= 0.5 ? gamma.distance(1 - S) : -gamma.distance(S);
+
+    // Submerged volume fraction of the sphere (spherical cap)
+    const scalar zeta = z < -r ? -1 : (z > r ? 1 : z/r);
+    return 0.25*sqr(1 + zeta)*(2 - zeta);
+}
+
+
+inline bool Foam::grainFluidForce::needsOpenFraction
+(
+    const scalar S,
+    const scalar d
+) const
+{
+    return 2*S > drySum(d) && S < wetSum(d);
 }
 
 

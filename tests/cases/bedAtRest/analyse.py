@@ -30,8 +30,11 @@ truncated kernel, so the pore pressure is measured by a fit):
     with ~12 % of its buoyant weight (Di Felice at eps 0.45), which cannot
     lift it;
   - the interaction force on the grains adds up to their buoyancy
-    N V rho_f g within 10 % (no net drag on a bed at rest; grains at the
-    walls get less, see grainFluidForce's wetness).
+    N V rho_f g within 1 % (no net drag on a bed at rest).  The grains on
+    the floor and the side walls get their full buoyancy through the open
+    fraction of their kernels (demSphCoupling openFractionAtWalls): with
+    openFractionAtWalls false the bed gets -1.1 %, and with the old
+    shepardRamp wetness as well -3.2 % (measured on this case).
 
     analyse.py CASE
 """
@@ -53,7 +56,7 @@ GRAIN_SPEED = 2e-3      # mean grain speed, m/s
 P_TOL = 0.05            # fitted pressure gradient and floor pressure
 FLUID_SPEED = 1.5e-2    # mean fluid speed, m/s
 FLUID_SPEED_BED = 3e-2  # mean fluid speed in the bed, m/s
-F_TOL = 0.1             # interaction force against buoyancy
+F_TOL = 0.01            # interaction force against buoyancy
 
 
 def main(case):

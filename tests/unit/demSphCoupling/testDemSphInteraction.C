@@ -35,6 +35,7 @@ Description
 #include "demSphInteraction.H"
 #include "diFelice.H"
 #include "testKernel.H"
+#include "kernelWallShare.H"
 #include "Random.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
@@ -389,6 +390,155 @@ TEST(demSphInteraction, grainsWithoutFluidExchangeNothing)
     );
     EXPECT_EQ(min(fluid.eps), 1);
     EXPECT_EQ(sum(mag(fluid.f)), 0);
+}
+
+
+TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
+{
+    // Still water over a floor z = 0 (fluid lattice from dx/2 up), grains
+    // of 3 mm on the floor and deep inside.  The floor cuts the kernel of
+    // the grain on it: its Shepard sum is about 1/2, and only the open
+    // fraction 1 - gamma(z) of its kernel gives it its full buoyancy.
+    const vector g(0, 0, -9.81);
+    const scalar rhoF = 1000;
+    dragModels::diFelice drag(dragDict("diFelice"));
+    grainFluidForce force(drag, rhoF, 1e-6, g);
+
+    const scalar h = 0.005, d = 0.003, L = 0.06;
+    testCubicSpline kernel(h);
+    const kernelWallShare gamma(kernel);
+    fluidLattice fluid(h/1.3, vector(L, L, 0.04));
+
+    pointField xg({point(L/2, L/2, d/2), point(L/2, L/2, 0.02)});
+    scalarField dg(2, d);
+    vectorField Ug(2, Zero);
+    vectorField Fg(2, Zero);
+    const scalar B = pi/6*pow3(d)*rhoF*mag(g);
+
+    // Without the floor's cut: the grain on it is half wet
+    demSphInteraction exchange;
+    exchange.compute
+    (
+        kernel, 0.3, force,
+        fluid.x, fluid.V, fluid.U,
+        xg, dg, Ug,
+        fluid.eps, fluid.f, Fg
+    );
+    const scalar S0 = exchange.shepardSum()[0];
+    const scalar Sdeep = exchange.shepardSum()[1];
+    EXPECT_LT(S0, 0.75*Sdeep);
+    EXPECT_LT(Fg[0].z(), 0.9*B);
+    EXPECT_NEAR(Fg[1].z(), B, 1e-12*B);
+
+    // With it: both grains get V rho_f g, and the fluid takes it back
+    auto openFraction = [&gamma](const point& x) { return 1 - gamma(x.z()); };
+    exchange.compute
+    (
+        kernel, 0.3, force, openFraction,
+        fluid.x, fluid.V, fluid.U,
+        xg, dg, Ug,
+        fluid.eps, fluid.f, Fg
+    );
+    EXPECT_NEAR(exchange.shepardSum()[0], S0/(1 - gamma(d/2)), 1e-12);
+    Info<< "S on the floor " << S0 << ", open fraction " << 1 - gamma(d/2)
+        << ", corrected " << exchange.shepardSum()[0] << ", deep " << Sdeep
+        << endl;
+    // The open part of the kernel is as full as a deep one (to the
+    // lattice's own scatter of the Shepard sum, 3 % at h = 1.3 dx)
+    EXPECT_NEAR(exchange.shepardSum()[0], Sdeep, 0.03*Sdeep);
+    EXPECT_EQ(exchange.shepardSum()[1], Sdeep);
+    EXPECT_EQ(exchange.wetness()[0], 1);
+    EXPECT_NEAR(Fg[0].z(), B, 1e-12*B);
+    EXPECT_NEAR(Fg[1].z(), B, 1e-12*B);
+    EXPECT_NEAR(sum(fluid.f).z(), -2*B, 1e-12*B);
+
+    // A grain on the floor with no water over it stays dry
+    fluidLattice none(h/1.3, vector(L, L, 0));
+    vectorField F1(1, Zero);
+    exchange.compute
+    (
+        kernel, 0.3, force, openFraction,
+        none.x, none.V, none.U,
+        pointField(1, xg[0]), scalarField(1, d), vectorField(1, Zero),
+        none.eps, none.f, F1
+    );
+    EXPECT_EQ(exchange.wetness()[0], 0);
+    EXPECT_EQ(mag(F1[0]), 0);
+}
+
+
+TEST(demSphInteraction, lightGrainFloatsWithItsCentreUnderTheSurface)
+{
+    // Still water on a lattice up to the plane z = H (top layer dx/2
+    // under it).  A PP grain (950 kg/m3, d = 3.5 mm) is in equilibrium
+    // where the interaction force carries its weight: with the wetness
+    // submergedFraction, where the submerged fraction of the sphere is
+    // 0.95, i.e. its centre 0.72 r under the surface, as a sphere floats.
+    const vector g(0, 0, -9.81);
+    const scalar rhoF = 1000, rhoP = 950;
+    dragModels::diFelice drag(dragDict("diFelice"));
+
+    const scalar h = 0.005, dx = h/1.3, d = 0.0035, r = d/2;
+    const scalar L = 13*dx, H = 10*dx;
+    testCubicSpline kernel(h);
+    const kernelWallShare gamma(kernel);
+    grainFluidForce force(drag, rhoF, 1e-6, g, gamma);
+    grainFluidForce ramp(drag, rhoF, 1e-6, g);
+    fluidLattice fluid(dx, vector(L, L, H));
+
+    // Depth of the centre at which the cap fraction is rhoP/rhoF
+    scalar lo = -1, hi = 1;
+    for (label k = 0; k < 60; ++k)
+    {
+        const scalar z = 0.5*(lo + hi);
+        (0.25*sqr(1 + z)*(2 - z) < rhoP/rhoF ? lo : hi) = z;
+    }
+    const scalar zExact = H - 0.5*(lo + hi)*r;
+    EXPECT_NEAR(zExact, H - 0.72*r, 0.01*r);
+
+    // Net upward force (interaction force less weight) against height:
+    // up below the surface, down in air; bisection for where it vanishes
+    const scalar V = pi/6*pow3(d);
+    auto floatHeight = [&](const grainFluidForce& f)
+    {
+        demSphInteraction exchange;
+        pointField xg(1);
+        scalarField dg(1, d);
+        vectorField Ug(1, Zero), Fg(1, Zero);
+        auto net = [&](const scalar z)
+        {
+            xg[0] = point(L/2, L/2, z);
+            exchange.compute
+            (
+                kernel, 0.3, f,
+                fluid.x, fluid.V, fluid.U,
+                xg, dg, Ug,
+                fluid.eps, fluid.f, Fg
+            );
+            return Fg[0].z() - rhoP*V*mag(g);
+        };
+        scalar zLo = H - 3*h, zHi = H + h;
+        EXPECT_GT(net(zLo), 0);
+        EXPECT_LT(net(zHi), 0);
+        for (label k = 0; k < 40; ++k)
+        {
+            const scalar z = 0.5*(zLo + zHi);
+            (net(z) > 0 ? zLo : zHi) = z;
+        }
+        return 0.5*(zLo + zHi);
+    };
+
+    const scalar zFloat = floatHeight(force);
+    const scalar zRamp = floatHeight(ramp);
+    Info<< "PP floats with its centre at H - " << (H - zFloat)/r
+        << " r (exact " << (H - zExact)/r << " r), with the shepardRamp at H - "
+        << (H - zRamp)/r << " r" << endl;
+
+    // The lattice's surface is not quite a plane: 0.1 h (= 0.29 r)
+    EXPECT_NEAR(zFloat, zExact, 0.1*h);
+
+    // The ramp (0.2, 0.8) floats it deeper, outside that tolerance
+    EXPECT_LT(zRamp, zExact - 0.1*h);
 }
 
 

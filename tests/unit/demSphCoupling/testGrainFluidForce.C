@@ -24,14 +24,15 @@ License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Description
-    Interaction force on one grain: buoyancy, drag/eps, the wetness ramp at
-    the free surface.
+    Interaction force on one grain: buoyancy, drag/eps, the wetness laws at
+    the free surface (ramp, submerged fraction).
 
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
 
 #include "grainFluidForce.H"
+#include "testKernel.H"
 #include "diFelice.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
@@ -96,6 +97,52 @@ TEST(grainFluidForce, wetnessRamp)
     const scalar B = pi/6*d*d*d*1000*9.81;
     EXPECT_NEAR(force.F(d, 1, vector::zero, 0.5).z(), 0.5*B, 1e-15);
     EXPECT_EQ(mag(force.F(d, 1, vector(1, 2, 3), 0)), 0);
+}
+
+
+TEST(grainFluidForce, submergedFractionWetness)
+{
+    // Cubic spline h = 16 mm, grains d = 3.5 mm: the drum's quick mode
+    dragModels::diFelice drag(dragDict("diFelice"));
+    const scalar h = 0.016, d = 0.0035, r = d/2;
+    testCubicSpline kernel(h);
+    const kernelWallShare gamma(kernel);
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81), gamma);
+    ASSERT_TRUE(force.submergedFraction());
+
+    // Dry and wet limits: the centre r above and r below a plane surface
+    EXPECT_NEAR(force.drySum(d), gamma(r), 1e-15);
+    EXPECT_NEAR(force.wetSum(d), 1 - gamma(r), 1e-15);
+    EXPECT_GT(force.drySum(d), 0.4);
+    EXPECT_LT(force.wetSum(d), 0.6);
+    EXPECT_EQ(force.wetness(0, d), 0);
+    EXPECT_EQ(force.wetness(force.drySum(d), d), 0);
+    EXPECT_EQ(force.wetness(force.wetSum(d), d), 1);
+    EXPECT_EQ(force.wetness(1.05, d), 1);
+
+    // Centred on the surface: half; the cap fractions of depths z and -z
+    // add up to 1; the centre at depth z = r/2 gives the cap
+    // (1 + 1/2)^2 (2 - 1/2)/4 = 27/32
+    EXPECT_NEAR(force.wetness(0.5, d), 0.5, 1e-12);
+    scalar last = 0;
+    for (label k = 1; k < 100; ++k)
+    {
+        const scalar S = 0.4 + 0.2*k/100;
+        const scalar w = force.wetness(S, d);
+        EXPECT_NEAR(w + force.wetness(1 - S, d), 1, 1e-9) << "S = " << S;
+        EXPECT_GE(w, last);
+        last = w;
+    }
+    EXPECT_NEAR(force.wetness(1 - gamma(r/2), d), 27.0/32, 1e-6);
+
+    // Larger grains have a wider transition
+    EXPECT_LT(force.drySum(2*d), force.drySum(d));
+
+    // Which grains a wall's open fraction (>= 1/2) can change
+    EXPECT_FALSE(force.needsOpenFraction(0.5*force.drySum(d), d));
+    EXPECT_TRUE(force.needsOpenFraction(0.3, d));
+    EXPECT_TRUE(force.needsOpenFraction(0.55, d));
+    EXPECT_FALSE(force.needsOpenFraction(force.wetSum(d), d));
 }
 
 

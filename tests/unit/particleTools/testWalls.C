@@ -487,6 +487,68 @@ TEST(walls, rotatingWallPositionAndVelocity)
 }
 
 
+TEST(walls, nearestDistanceIsTheExactDistanceWithinTheRadius)
+{
+    // Inside and outside the unit cube, and after the cube has turned by
+    // 90 degrees about z (it then occupies [-1, 0] x [0, 1] x [0, 1])
+    const scalar omega = 0.5*constant::mathematical::pi;
+    const fileName dir
+    (
+        makeCase
+        (
+            "walls { drum { file \"cube.stl\";"
+            " solidBodyMotionFunction rotatingMotion; origin (0 0 0);"
+            " axis (0 0 1); omega " + num(omega) + "; } }",
+            0.01
+        )
+    );
+    autoPtr<Time> runTime(makeTime(dir));
+    wallList walls(runTime());
+
+    Random rnd(77);
+    const scalar r = 0.3;
+    label nNear = 0, nFar = 0;
+    for (label step = 0; step <= 100; step += 100)
+    {
+        for (label i = 0; i < 5000; ++i)
+        {
+            const point q
+            (
+                -0.4 + 1.8*rnd.sample01<scalar>(),
+                -0.4 + 1.8*rnd.sample01<scalar>(),
+                -0.4 + 1.8*rnd.sample01<scalar>()
+            );
+            // Distance to the cube's surface, in and out
+            scalar d = distanceToUnitCube(q);
+            if (d == 0)
+            {
+                d = cmptMin(min(q, point::one - q));
+            }
+            // The world point of q after the turn
+            const point p(step ? point(-q.y(), q.x(), q.z()) : q);
+            const scalar dn = walls.nearestDistance(p, r);
+            if (d < r)
+            {
+                ++nNear;
+                EXPECT_NEAR(dn, d, 1e-9) << str(p);
+            }
+            else
+            {
+                ++nFar;
+                EXPECT_EQ(dn, r) << str(p);
+            }
+        }
+        for (label i = 0; i < 100; ++i)
+        {
+            ++runTime();
+            walls.move();
+        }
+    }
+    EXPECT_GT(nNear, 1000);
+    EXPECT_GT(nFar, 1000);
+}
+
+
 TEST(walls, rotatingWallOffAxisVelocity)
 {
     // Rotation about an axis through (2, 1, 0): U = omega ^ (x - origin)

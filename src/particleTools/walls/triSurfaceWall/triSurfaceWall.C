@@ -382,6 +382,24 @@ Foam::point Foam::triSurfaceWall::bodyPoint
 }
 
 
+Foam::scalar Foam::triSurfaceWall::nearestDistance
+(
+    const point& p,
+    const scalar radius
+) const
+{
+    if (!active_ || !(radius > 0))
+    {
+        return radius;
+    }
+
+    // Distances are the same in the body frame
+    const point pb(bodyPoint(p));
+    const pointIndexHit h(tree_->findNearest(pb, sqr(radius)));
+    return h.hit() ? min(mag(h.hitPoint() - pb), radius) : radius;
+}
+
+
 bool Foam::triSurfaceWall::findCrossing
 (
     const point& start,

@@ -296,6 +296,11 @@ public:
                 const scalar fraction = 1
             ) const;
 
+            //- Distance from p to the nearest point of this wall at the
+            //  current time if below radius, else radius (also when
+            //  inactive).  Thread-safe.
+            scalar nearestDistance(const point& p, const scalar radius) const;
+
             //- The first crossing of the segment start -> end (a drift)
             //  with this wall at the current time: hit gets the crossing
             //  point, the face normal turned towards start, the distance

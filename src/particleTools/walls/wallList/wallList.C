@@ -176,6 +176,21 @@ Foam::label Foam::wallList::findContacts
 }
 
 
+Foam::scalar Foam::wallList::nearestDistance
+(
+    const point& p,
+    const scalar radius
+) const
+{
+    scalar d = radius;
+    for (const triSurfaceWall& w : *this)
+    {
+        d = w.nearestDistance(p, d);
+    }
+    return d;
+}
+
+
 bool Foam::wallList::findCrossing
 (
     const point& start,

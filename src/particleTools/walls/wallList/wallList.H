@@ -152,6 +152,10 @@ public:
             const scalar fraction = 1
         ) const;
 
+        //- Distance from p to the nearest active wall if below radius,
+        //  else radius.  Thread-safe.
+        scalar nearestDistance(const point& p, const scalar radius) const;
+
         //- The nearest crossing of the segment start -> end with the
         //  active walls at the current time (see
         //  triSurfaceWall::findCrossing).  Thread-safe.
