@@ -104,37 +104,25 @@ void Foam::demSphCoupling::write() const
 template<class Kernel>
 void Foam::demSphCoupling::exchange(const Kernel& kernel)
 {
+    // Open fraction of the kernel at p: the nearest wall within the
+    // support cuts it (a corner's second wall is not counted)
     const wallList& walls = grains_.walls();
-
-    if (openFractionAtWalls_ && walls.size())
+    const bool cut = openFractionAtWalls_ && walls.size();
+    const kernelWallShare& share = wallShare_;
+    const scalar R = share.support();
+    auto openFraction = [cut, &walls, &share, R](const point& p)
     {
-        // Open fraction of the kernel at x: the nearest wall within the
-        // support cuts it (a corner's second wall is not counted)
-        const kernelWallShare& share = wallShare_;
-        const scalar R = share.support();
-        auto openFraction = [&walls, &share, R](const point& x)
-        {
-            return 1 - share(walls.nearestDistance(x, R));
-        };
+        return cut ? 1 - share(walls.nearestDistance(p, R)) : scalar(1);
+    };
 
-        exchange_.compute
-        (
-            kernel, epsMin_, force_, openFraction,
-            fluid_.positions(), Vf_, fluid_.U(),
-            grains_.positions(), grains_.d(), grains_.U(),
-            fluid_.eps(), fluid_.fInt(), grains_.fExt()
-        );
-    }
-    else
-    {
-        exchange_.compute
-        (
-            kernel, epsMin_, force_,
-            fluid_.positions(), Vf_, fluid_.U(),
-            grains_.positions(), grains_.d(), grains_.U(),
-            fluid_.eps(), fluid_.fInt(), grains_.fExt()
-        );
-    }
+    exchange_.compute
+    (
+        kernel, epsMin_, force_,
+        fluid_.positions(), Vf_, fluid_.U(),
+        grains_.positions(), grains_.d(), grains_.U(),
+        fluid_.eps(), fluid_.fInt(), grains_.fExt(),
+        openFraction
+    );
     exchange_.fluidFractionGradient
     (
         kernel, epsMin_, fluid_.positions(), grains_.positions(),

@@ -138,6 +138,16 @@ class demSphInteraction
 
 public:
 
+    //- The open fraction without walls: every kernel is whole
+    struct noWalls
+    {
+        scalar operator()(const point&) const
+        {
+            return 1;
+        }
+    };
+
+
     // Constructors
 
         //- Construct empty (storage is sized by the first compute)
@@ -157,8 +167,12 @@ public:
         //  velocities Ug), set the fluid fraction epsf and the interaction
         //  force per fluid particle fInt, and the interaction force per
         //  grain Fg.  Kernel has scalar W(r) const and scalar support()
-        //  const (an sphKernel or a concrete one).
-        template<class Kernel>
+        //  const (an sphKernel or a concrete one).  Near walls,
+        //  openFraction(x) in [1/2, 1] is the share of a kernel at x that
+        //  the walls leave open (default: no walls); it is called from
+        //  OpenMP threads (must be thread-safe) and only for grains whose
+        //  wetness it can change (grainFluidForce::needsOpenFraction).
+        template<class Kernel, class OpenFraction = noWalls>
         void compute
         (
             const Kernel& kernel,
@@ -172,29 +186,8 @@ public:
             const UList<vector>& Ug,
             UList<scalar>& epsf,
             UList<vector>& fInt,
-            UList<vector>& Fg
-        );
-
-        //- Exchange as above, near walls: openFraction(x) in [1/2, 1] is
-        //  the share of a kernel at x that the walls leave open; called
-        //  from OpenMP threads (must be thread-safe) and only for grains
-        //  whose wetness it can change (grainFluidForce::needsOpenFraction)
-        template<class Kernel, class OpenFraction>
-        void compute
-        (
-            const Kernel& kernel,
-            const scalar epsMin,
-            const grainFluidForce& force,
-            const OpenFraction& openFraction,
-            const UList<point>& xf,
-            const UList<scalar>& Vf,
-            const UList<vector>& Uf,
-            const UList<point>& xg,
-            const UList<scalar>& dg,
-            const UList<vector>& Ug,
-            UList<scalar>& epsf,
-            UList<vector>& fInt,
-            UList<vector>& Fg
+            UList<vector>& Fg,
+            const OpenFraction& openFraction = OpenFraction()
         );
 
 

@@ -31,39 +31,12 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-template<class Kernel>
-void Foam::demSphInteraction::compute
-(
-    const Kernel& kernel,
-    const scalar epsMin,
-    const grainFluidForce& force,
-    const UList<point>& xf,
-    const UList<scalar>& Vf,
-    const UList<vector>& Uf,
-    const UList<point>& xg,
-    const UList<scalar>& dg,
-    const UList<vector>& Ug,
-    UList<scalar>& epsf,
-    UList<vector>& fInt,
-    UList<vector>& Fg
-)
-{
-    // No walls: every kernel is open
-    compute
-    (
-        kernel, epsMin, force, [](const point&) { return scalar(1); },
-        xf, Vf, Uf, xg, dg, Ug, epsf, fInt, Fg
-    );
-}
-
-
 template<class Kernel, class OpenFraction>
 void Foam::demSphInteraction::compute
 (
     const Kernel& kernel,
     const scalar epsMin,
     const grainFluidForce& force,
-    const OpenFraction& openFraction,
     const UList<point>& xf,
     const UList<scalar>& Vf,
     const UList<vector>& Uf,
@@ -72,7 +45,8 @@ void Foam::demSphInteraction::compute
     const UList<vector>& Ug,
     UList<scalar>& epsf,
     UList<vector>& fInt,
-    UList<vector>& Fg
+    UList<vector>& Fg,
+    const OpenFraction& openFraction
 )
 {
     const label nf = xf.size();

@@ -434,10 +434,11 @@ TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
     auto openFraction = [&gamma](const point& x) { return 1 - gamma(x.z()); };
     exchange.compute
     (
-        kernel, 0.3, force, openFraction,
+        kernel, 0.3, force,
         fluid.x, fluid.V, fluid.U,
         xg, dg, Ug,
-        fluid.eps, fluid.f, Fg
+        fluid.eps, fluid.f, Fg,
+        openFraction
     );
     EXPECT_NEAR(exchange.shepardSum()[0], S0/(1 - gamma(d/2)), 1e-12);
     Info<< "S on the floor " << S0 << ", open fraction " << 1 - gamma(d/2)
@@ -457,10 +458,11 @@ TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
     vectorField F1(1, Zero);
     exchange.compute
     (
-        kernel, 0.3, force, openFraction,
+        kernel, 0.3, force,
         none.x, none.V, none.U,
         pointField(1, xg[0]), scalarField(1, d), vectorField(1, Zero),
-        none.eps, none.f, F1
+        none.eps, none.f, F1,
+        openFraction
     );
     EXPECT_EQ(exchange.wetness()[0], 0);
     EXPECT_EQ(mag(F1[0]), 0);
