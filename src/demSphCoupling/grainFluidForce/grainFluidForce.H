@@ -59,8 +59,8 @@ Description
       - shepardRamp: a linear ramp
             w = clamp((S - shepardDry)/(shepardWet - shepardDry), 0, 1),
         e.g. 0.2 and 0.8: robust to the scatter of S but wide, so that a
-        light grain floats deep (PP at S ~ 0.77, a kernel radius under the
-        surface) and a grain on the surface gets half its buoyancy.
+        light grain floats deep: PP at S ~ 0.77, about 0.4 h under the
+        surface (6 mm, 3.7 radii, at h = 16 mm).
 
     Both give the full force deep in the fluid, none in air (no division
     by a vanishing S).
