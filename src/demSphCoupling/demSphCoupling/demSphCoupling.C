@@ -93,7 +93,7 @@ void Foam::demSphCoupling::write() const
             );
     };
 
-    labelIOField(io("id"), grains_.ids()).write();
+    labelIOField(io("id"), idsAtUpdate_).write();
     scalarIOField(io("eps"), exchange_.grainEps()).write();
     vectorIOField(io("Uf"), exchange_.grainFluidVelocity()).write();
     vectorIOField(io("Fint"), exchange_.grainForce()).write();
@@ -209,6 +209,10 @@ Foam::demSphCoupling::demSphCoupling
     Vf_(),
     holdFluidDensity_(dict_.getOrDefault<bool>("holdFluidDensity", true)),
     epsOld_(),
+    updateInterval_(dict_.getOrDefault<label>("updateInterval", 1)),
+    stepsSinceUpdate_(-1),
+    afterWrite_(false),
+    idsAtUpdate_(),
     elapsed_(0),
     nUpdates_(0),
     wallStart_(wallClock())
@@ -219,7 +223,8 @@ Foam::demSphCoupling::demSphCoupling
         DynamicList<word> valid
         ({
             "dragModel", "epsMin", "wetness", "shepardDry", "shepardWet",
-            "writeFields", "holdFluidDensity", "openFractionAtWalls"
+            "writeFields", "holdFluidDensity", "openFractionAtWalls",
+            "updateInterval"
         });
         const wordList models
         (
@@ -230,6 +235,13 @@ Foam::demSphCoupling::demSphCoupling
             valid.append(model + "Coeffs");
         }
         checkKeywords(dict_, "couplingProperties", valid);
+    }
+    if (updateInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "entry 'updateInterval' must be at least 1 (fluid steps),"
+            << " got " << updateInterval_ << " in " << dict_.name()
+            << exit(FatalIOError);
     }
 
     Info<< "DEM-SPH coupling: drag " << drag_->type()
@@ -245,6 +257,7 @@ Foam::demSphCoupling::demSphCoupling
         << ", kernel support " << fluid.kernel().support()
         << ", holdFluidDensity " << Switch(holdFluidDensity_)
         << ", openFractionAtWalls " << Switch(openFractionAtWalls_)
+        << ", updateInterval " << updateInterval_
         << nl << endl;
 
     // A new fluid lattice through the grains (initialFluid
@@ -267,6 +280,10 @@ Foam::demSphCoupling::demSphCoupling
 
 void Foam::demSphCoupling::compute()
 {
+    const labelUList& ids = grains_.ids();
+    idsAtUpdate_.setSize(ids.size());
+    std::copy(ids.begin(), ids.end(), idsAtUpdate_.begin());
+
     const label nf = fluid_.size();
     const scalarField& mf = fluid_.mass();
     const scalarField& rhof = fluid_.rho();
@@ -298,6 +315,28 @@ void Foam::demSphCoupling::compute()
 
 void Foam::demSphCoupling::update()
 {
+    // Due every updateInterval steps, counted from the first step of the
+    // run and from the first step after each write time
+    const bool due =
+        stepsSinceUpdate_ < 0 || afterWrite_
+     || stepsSinceUpdate_ + 1 >= updateInterval_;
+    afterWrite_ = time_.writeTime();
+
+    if (!due)
+    {
+        ++stepsSinceUpdate_;
+        if (time_.writeTime())
+        {
+            if (writeFields_)
+            {
+                write();
+            }
+            report(Info);
+        }
+        return;
+    }
+    stepsSinceUpdate_ = 0;
+
     const scalar start = wallClock();
 
     if (holdFluidDensity_)

@@ -73,6 +73,7 @@ Usage
         shepardDry      0.2;        // shepardRamp only, dry below this S
         shepardWet      0.8;        // shepardRamp only, wet above it
         openFractionAtWalls true;   // optional, see below
+        updateInterval  1;          // optional, fluid steps per update
         writeFields     true;       // optional, fields in <time>/coupling
         holdFluidDensity true;      // optional, see below
     \endverbatim
@@ -100,6 +101,16 @@ Usage
     change).  Without it a grain under water on a wall gets about half its
     buoyancy (S_i ~ 1/2 there): measured in the drum separator, PP grains
     on the shell felt 0.67 of their buoyancy and stayed down.
+
+    updateInterval N (default 1, the paper's: every fluid step): the
+    exchange is recomputed every N fluid steps and held in between (fluid
+    and grain fields follow their particles through reorders and removals;
+    particles injected in between get eps = 1 and no force until the next
+    update, holdFluidDensity absorbs the jump of eps then).  That holds the
+    drag for N dt: keep N dt far below the grains' drag relaxation time
+    m/K (0.09 s for the drum's PP, 1.2e-4 s steps).  The count restarts at
+    the first step after each write time, so that a run restarted from a
+    write time updates on the same steps as one that was never stopped.
 
     With writeFields, at write times the grain-side state of the exchange
     (of the step's start) goes to <time>/coupling/: eps, Uf (fluid velocity
@@ -181,6 +192,18 @@ class demSphCoupling
 
         //- Fluid fractions before an update
         DynamicList<scalar> epsOld_;
+
+        //- Fluid steps per update
+        const label updateInterval_;
+
+        //- Fluid steps since the last update (-1: none yet)
+        label stepsSinceUpdate_;
+
+        //- The last step ended at a write time
+        bool afterWrite_;
+
+        //- Grain ids of the last update (the order of exchange_'s fields)
+        DynamicList<label> idsAtUpdate_;
 
         //- Wall-clock seconds spent in update()
         scalar elapsed_;
@@ -287,8 +310,8 @@ public:
         }
 
         //- Exchange the interaction forces for the state at the start of
-        //  the step: sets fluid.eps(), fluid.gradEps(), fluid.fInt() and
-        //  grains.fExt()
+        //  the step, every updateInterval steps: sets fluid.eps(),
+        //  fluid.gradEps(), fluid.fInt() and grains.fExt()
         void update();
 
         //- Print the time spent in the coupling and its share of the
