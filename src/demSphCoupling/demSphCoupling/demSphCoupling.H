@@ -112,10 +112,12 @@ Usage
     the first step after each write time, so that a run restarted from a
     write time updates on the same steps as one that was never stopped.
 
-    With writeFields, at write times the grain-side state of the exchange
-    (of the step's start) goes to <time>/coupling/: eps, Uf (fluid velocity
-    at the grain), Fint (force on the grain), wetness, in the grains'
-    storage order, with their ids.  Diagnostics only: not read on restart
+    With writeFields, at write times the grain-side state of the last
+    exchange (of its step's start) goes to <time>/coupling/: eps, Uf (fluid
+    velocity at the grain), Fint (force on the grain), wetness, in the
+    grains' storage order of that exchange, with their ids (match the
+    grains' own fields by id: grains injected or removed since are not
+    there, or still are).  Diagnostics only: not read on restart
     (update() recomputes everything from the clouds).
 
 SourceFiles
