@@ -40,12 +40,19 @@ Description
                               (r_ab . grad_a W_ab)/(r_ab^2 + delta^2) u_ab
                         + g + fInt_a/m_a + f_wall
         p             = rho0 c^2/gamma [(rhoBar/(eps rho0))^gamma - 1]
-        d r_a/dt      = u_a + eps_XSPH sum_b m_b/rhoHat_ab (u_b - u_a) W_ab
+        d r_a/dt      = u_a + eps_XSPH/max(1, S_a)
+                              sum_b m_b/rhoHat_ab (u_b - u_a) W_ab
     \endverbatim
     delta = 0.1 h (Morris et al. 1997), rhoHat_ab = (rhoBar_a + rhoBar_b)/2,
     f_wall the repulsive force of Monaghan (1994) against the STL walls,
     and optionally the density diffusion of Molteni & Colagrossi (2009),
-    off by default.
+    off by default.  The XSPH sum is the paper's wherever its weight
+    S_a = sum_b m_b/rhoHat_ab W_ab is below 1 (0.855 in the bulk at
+    h = 1.3 dx); where particles crowd (S_a up to 2 by a thin lifter,
+    whose plate the kernel sees through) it is divided by S_a, so that
+    the drift stays the convex combination (1 - eps_XSPH) u_a
+    + eps_XSPH u_mean: with eps_XSPH S_a >= 1 the particle would stop
+    moving with its own velocity and run away (see sphCloudTemplates.C).
 
     Mixtures (keyword pressureGradient; both identical for eps = 1 and
     where no grain is near):
@@ -252,7 +259,7 @@ public:
     static constexpr label simdWidth = 8;
 
     //- Most accumulators of a pair loop
-    static constexpr label maxPairComponents = 5;
+    static constexpr label maxPairComponents = 6;
 
     //- Wall-clock time split of evolve(), seconds
     struct timings
@@ -764,6 +771,10 @@ public:
 
             //- Density rate of the last evaluation
             inline const scalarField& drhodt() const;
+
+            //- XSPH velocity correction of the last evaluation (the drift
+            //  is U + xsphCorrection)
+            inline const vectorField& xsphCorrection() const;
 
             //- Smoothing length
             inline scalar h() const;

@@ -242,6 +242,12 @@ inline const Foam::scalarField& Foam::sphCloud::drhodt() const
 }
 
 
+inline const Foam::vectorField& Foam::sphCloud::xsphCorrection() const
+{
+    return dxsph_;
+}
+
+
 inline Foam::scalar Foam::sphCloud::h() const
 {
     return h_;

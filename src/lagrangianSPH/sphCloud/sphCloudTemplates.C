@@ -109,8 +109,8 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar* __restrict__ invEps = sInvEps_.cdata();
     const scalar* __restrict__ rhoI = DensityDiffusion ? sRhoI_.cdata() : rho;
 
-    // Accumulators: continuity, XSPH x y z (, diffusion)
-    const label nComp = DensityDiffusion ? 5 : 4;
+    // Accumulators: continuity, XSPH x y z, XSPH weight (, diffusion)
+    const label nComp = DensityDiffusion ? 6 : 5;
     const label nT = setupPairWindows(R, nComp);
 
     #pragma omp parallel num_threads(nT) if(nT > 1)
@@ -121,7 +121,8 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
         scalar* __restrict__ aVx = pairWindow(t, 1);
         scalar* __restrict__ aVy = pairWindow(t, 2);
         scalar* __restrict__ aVz = pairWindow(t, 3);
-        scalar* __restrict__ aD = DensityDiffusion ? pairWindow(t, 4) : aR;
+        scalar* __restrict__ aS = pairWindow(t, 4);
+        scalar* __restrict__ aD = DensityDiffusion ? pairWindow(t, 5) : aR;
 
         for (label i = off; i < pairBegin_[t + 1]; ++i)
         {
@@ -137,7 +138,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             const scalar invEpsi = invEps[i];
             const scalar vi = DensityDiffusion ? mi*invRho[i] : 0;
 
-            scalar sumR = 0, sumD = 0, vx = 0, vy = 0, vz = 0;
+            scalar sumR = 0, sumD = 0, sumS = 0, vx = 0, vy = 0, vz = 0;
 
             // Each pair once: the partners after i in storage order
             forAllRanges
@@ -152,9 +153,9 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         return;
                     }
 
-                    scalar lR = 0, lD = 0, lVx = 0, lVy = 0, lVz = 0;
+                    scalar lR = 0, lD = 0, lS = 0, lVx = 0, lVy = 0, lVz = 0;
 
-                    #pragma omp simd reduction(+:lR, lD, lVx, lVy, lVz)
+                    #pragma omp simd reduction(+:lR, lD, lS, lVx, lVy, lVz)
                     for (label j = b; j < e; ++j)
                     {
                         const scalar dx = xi - x[j];
@@ -176,6 +177,8 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         aR[j - off] += mi*invEpsi*cr;
 
                         const scalar xc = xsph(w, rhoi, rho[j]);
+                        lS += mj*xc;
+                        aS[j - off] += mi*xc;
                         lVx -= mj*xc*uxab;
                         lVy -= mj*xc*uyab;
                         lVz -= mj*xc*uzab;
@@ -196,6 +199,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 
                     sumR += lR;
                     sumD += lD;
+                    sumS += lS;
                     vx += lVx;
                     vy += lVy;
                     vz += lVz;
@@ -207,6 +211,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             aVx[i - off] += vx;
             aVy[i - off] += vy;
             aVz[i - off] += vz;
+            aS[i - off] += sumS;
             if (DensityDiffusion)
             {
                 aD[i - off] += sumD;
@@ -218,8 +223,19 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
     for (label i = 0; i < n; ++i)
     {
+        // Bounded by the weight sum S_a = sum_b m_b/rhoHat_ab W_ab: the
+        // drift u_a (1 - eps S_a) + eps sum_b (...) u_b would weigh the
+        // particle's own velocity by 1 - eps S_a, which vanishes and turns
+        // negative where S_a >= 1/eps (fluid crowded at a lifter, seen
+        // through a thin plate: S_a up to 2).  The particle then no longer
+        // moves with its velocity, the pressure force cannot stop it, and
+        // it runs away (the drum's blow-up at 3.09 s).  With the bound the
+        // drift is the convex combination (1 - eps) u_a + eps u_mean there;
+        // in the bulk S_a < 1 (0.855 on a lattice at h = 1.3 dx) and this
+        // is the paper's XSPH
+        const scalar bound = max(pairSum(nT, 4, i), scalar(1));
         dxsphNew_[i] =
-            xsphEps
+            (xsphEps/bound)
            *vector(pairSum(nT, 1, i), pairSum(nT, 2, i), pairSum(nT, 3, i));
 
         scalar sumR = pairSum(nT, 0, i);
@@ -240,7 +256,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
         }
         drhodt_[i] =
             DensityDiffusion
-          ? sumR + ddCoeff*eps_[i]*pairSum(nT, 4, i)
+          ? sumR + ddCoeff*eps_[i]*pairSum(nT, 5, i)
           : sumR;
     }
 }

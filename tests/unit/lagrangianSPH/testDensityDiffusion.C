@@ -1,0 +1,196 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    The density diffusion of Molteni & Colagrossi (2009) damps the acoustic
+    waves of weakly compressible SPH at the rate of its continuum limit,
+    D rho/Dt += delta h c lap(rho), and without it nothing does.  A free
+    cube of water (no walls, no gravity) started with the density of its
+    fundamental acoustic mode,
+    \verbatim
+        rho = rho0 (1 + a cos(pi x'/L) cos(pi y'/L) cos(pi z'/L)),
+        x' = x - L/2 ...,    k^2 = 3 pi^2/L^2 (p = 0 on the faces),
+    \endverbatim
+    rings at omega = c k, and its acoustic energy
+    E = sum_a m_a (|u_a|^2/2 + c^2 (rho_a - rho0)^2/(2 rho0^2)) decays as
+    exp(-delta h c k^2 t).  The drum separator relies on this: without the
+    diffusion, the collapse of its prefill leaves the pool ringing at
+    0.4 m/s rms (tutorials/drumSeparator/README.md).
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+
+#include "sphTestCase.H"
+#include "mathematicalConstants.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The cube: L = 0.2 m at dx = 0.01 (h = 0.013 m, c = 10 maxVelocity
+// = 15 m/s); the mode's density amplitude
+const scalar cubeL = 0.2;
+const scalar soundSpeed = 15;
+const scalar amplitude = 1e-3;
+
+//- Acoustic energy of the cube (J), at t = 0 and each step to endTime
+List<scalar> cubeEnergy
+(
+    const std::string& densityDiffusion,
+    const scalar endTime
+)
+{
+    using constant::mathematical::pi;
+
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "densityDiffusion " + densityDiffusion,
+                "min (0 0 0); max (0.2 0.2 0.2);"
+            )
+        )
+    );
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+    EXPECT_EQ(fluid.size(), 8000);
+    EXPECT_DOUBLE_EQ(fluid.c(), soundSpeed);
+
+    const scalar rho0 = fluid.rho0();
+    forAll(fluid.rho(), i)
+    {
+        const point& x = fluid.positions()[i];
+        fluid.rho()[i] =
+            rho0
+           *(
+                1
+              + amplitude
+               *std::cos(pi*(x.x() - cubeL/2)/cubeL)
+               *std::cos(pi*(x.y() - cubeL/2)/cubeL)
+               *std::cos(pi*(x.z() - cubeL/2)/cubeL)
+            );
+    }
+    fluid.updateRates();
+
+    const scalar c2 = sqr(soundSpeed);
+    auto energy = [&]()
+    {
+        scalar e = 0;
+        forAll(fluid.rho(), i)
+        {
+            e += fluid.mass()[i]
+               *(
+                    magSqr(fluid.U()[i])/2
+                  + c2*sqr(fluid.rho()[i] - rho0)/(2*sqr(rho0))
+                );
+        }
+        return e;
+    };
+
+    DynamicList<scalar> E;
+    E.append(energy());
+    while (runTime->value() < endTime)
+    {
+        runTime->setDeltaT(fluid.maxDeltaT());
+        sphTest::step(*runTime, *walls, fluid);
+        E.append(energy());
+    }
+    Info<< "densityDiffusion " << densityDiffusion.c_str() << ": E(0) "
+        << E.first() << " J, E(" << runTime->value() << " s) " << E.last()
+        << " J in " << E.size() - 1 << " steps" << endl;
+
+    return List<scalar>(std::move(E));
+}
+
+
+//- Decay rate (1/s) of E from the step times of the run (fixed by c)
+scalar decayRate(const List<scalar>& E, const scalar endTime)
+{
+    return std::log(E.first()/E.last())/endTime;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+TEST(densityDiffusion, dampsTheAcousticModeOfACube)
+{
+    using constant::mathematical::pi;
+
+    const scalar h = 0.013;
+    const scalar k2 = 3*sqr(pi/cubeL);
+    const scalar endTime = 0.05;        // 3.3 periods, 290 steps
+
+    const List<scalar> none(cubeEnergy("{ type none; }", endTime));
+    const List<scalar> full
+    (
+        cubeEnergy("{ type molteniColagrossi; delta 0.1; }", endTime)
+    );
+    const List<scalar> half
+    (
+        cubeEnergy("{ type molteniColagrossi; delta 0.05; }", endTime)
+    );
+
+    const scalar expect = 0.1*h*soundSpeed*k2;
+    const scalar rateNone = decayRate(none, endTime);
+    const scalar rateFull = decayRate(full, endTime);
+    const scalar rateHalf = decayRate(half, endTime);
+    Info<< "energy decay rate: none " << rateNone << ", delta 0.1 "
+        << rateFull << ", delta 0.05 " << rateHalf << " 1/s; continuum "
+        << "limit for delta 0.1: " << expect << " 1/s" << endl;
+
+    // Without diffusion the leapfrog and the pair forces conserve it
+    // (measured 0.03/s, 1/400 of the diffusion's rate: Morris viscosity)
+    EXPECT_LT(rateNone, 0.01*expect);
+
+    // The continuum limit, less near the free surface: within 2h of it
+    // (59 % of this cube's particles) the sum is one-sided and misses the
+    // neighbours beyond, so the rate can only be lower; measured -15 %
+    EXPECT_LT(rateFull, expect);
+    EXPECT_GT(rateFull, 0.7*expect);
+
+    // Linear in delta (delta h k/2 = 0.018: weak damping); measured 0.504
+    EXPECT_NEAR(rateHalf/rateFull, 0.5, 0.02);
+
+    // Monotone: every step loses energy (the diffusion only dissipates)
+    label rises = 0;
+    for (label i = 1; i < full.size(); ++i)
+    {
+        rises += (full[i] > full[i - 1]);
+    }
+    EXPECT_EQ(rises, 0);
+}
+
+
+// ************************************************************************* //
