@@ -48,8 +48,10 @@ Description
     and optionally the density diffusion of Molteni & Colagrossi (2009),
     off by default.  The XSPH sum is the paper's wherever its weight
     S_a = sum_b m_b/rhoHat_ab W_ab is below 1 (0.855 in the bulk at
-    h = 1.3 dx); where particles crowd (S_a up to 2 by a thin lifter,
-    whose plate the kernel sees through) it is divided by S_a, so that
+    h = 1.3 dx); where particles crowd (in a bed whose grains have not
+    displaced the fluid particles, V = m/rhoBar grows as 1/eps and S_a is
+    about 0.855/eps: up to 3 in the drum's lifter pockets) it is divided
+    by S_a, so that
     the drift stays the convex combination (1 - eps_XSPH) u_a
     + eps_XSPH u_mean: with eps_XSPH S_a >= 1 the particle would stop
     moving with its own velocity and run away (see sphCloudTemplates.C).

@@ -223,16 +223,17 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
     for (label i = 0; i < n; ++i)
     {
-        // Bounded by the weight sum S_a = sum_b m_b/rhoHat_ab W_ab: the
-        // drift u_a (1 - eps S_a) + eps sum_b (...) u_b would weigh the
-        // particle's own velocity by 1 - eps S_a, which vanishes and turns
-        // negative where S_a >= 1/eps (fluid crowded at a lifter, seen
-        // through a thin plate: S_a up to 2).  The particle then no longer
-        // moves with its velocity, the pressure force cannot stop it, and
-        // it runs away (the drum's blow-up at 3.09 s).  With the bound the
-        // drift is the convex combination (1 - eps) u_a + eps u_mean there;
-        // in the bulk S_a < 1 (0.855 on a lattice at h = 1.3 dx) and this
-        // is the paper's XSPH
+        // Bounded by the weight sum S_a = sum_b m_b/rhoHat_ab W_ab: with
+        // e = eps_XSPH the drift u_a (1 - e S_a) + e sum_b (...) u_b would
+        // weigh the particle's own velocity by 1 - e S_a, which vanishes
+        // and turns negative where S_a >= 1/e.  Fluid particles crowd so in
+        // a bed: V = m/rhoBar grows as 1/eps there and S_a is about
+        // 0.855/eps (up to 3 in the drum's lifter pockets).  The particle
+        // then no longer moves with its velocity, the pressure cannot stop
+        // it, and it runs away (the drum's blow-up at 3.09 s).  With the
+        // bound the drift is the convex combination (1 - e) u_a + e u_mean
+        // there; in the bulk S_a < 1 (0.855 on a lattice at h = 1.3 dx) and
+        // this is the paper's XSPH
         const scalar bound = max(pairSum(nT, 4, i), scalar(1));
         dxsphNew_[i] =
             (xsphEps/bound)
