@@ -163,7 +163,8 @@ void Foam::sphCloud::readParameters()
         (
             ddDict,
             "densityDiffusion",
-            wordList({"type", "delta", "hydrostaticCorrection"})
+            wordList
+            ({"type", "delta", "hydrostaticCorrection", "renormalisationInterval"})
         );
         const word ddType(ddDict.lookupOrDefault<word>("type", "none"));
         if (ddType == "none")
@@ -175,6 +176,13 @@ void Foam::sphCloud::readParameters()
             deltaSPH_ = ddDict.lookupOrDefault<scalar>("delta", 0.1);
             ddHydrostatic_ =
                 ddDict.lookupOrDefault<Switch>("hydrostaticCorrection", true);
+            if (ddDict.found("renormalisationInterval"))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "entry 'densityDiffusion/renormalisationInterval' is"
+                    << " for type deltaSPH: molteniColagrossi has no"
+                    << " renormalisation" << exit(FatalIOError);
+            }
             if (!(deltaSPH_ > 0))
             {
                 FatalIOErrorInFunction(dict)
@@ -202,6 +210,15 @@ void Foam::sphCloud::readParameters()
                 FatalIOErrorInFunction(dict)
                     << "entry 'densityDiffusion/delta' must be > 0, got "
                     << deltaSPH_ << exit(FatalIOError);
+            }
+            renormalisationInterval_ =
+                ddDict.lookupOrDefault<label>("renormalisationInterval", 1);
+            if (renormalisationInterval_ < 1)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "entry 'densityDiffusion/renormalisationInterval'"
+                    << " must be at least 1 (force sweeps), got "
+                    << renormalisationInterval_ << exit(FatalIOError);
             }
         }
         else
@@ -529,6 +546,9 @@ void Foam::sphCloud::resizeWork()
     {
         // New particles: no gradient until their first force sweep
         gradRho_.setSize(n, Zero);
+        // and M_a summed afresh in the next one
+        invMoments_.setSize(n, symmTensor::I);
+        sweepsSinceMoments_ = -1;
     }
 
     resizePairData(n);
@@ -668,6 +688,10 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     if (gradRho_.size())
     {
         permute(gradRho_, n);
+    }
+    if (invMoments_.size())
+    {
+        permute(invMoments_, n);
     }
 
     if (n < n0)
@@ -905,24 +929,17 @@ void Foam::sphCloud::calcForces()
     const double t0 = now();
     const double c0 = cpuNow();
 
-    const bool grad = ddRenormalised_;
-
     if (isA<sphKernels::cubicSpline>(*kernel_))
     {
-        const auto& k = refCast<const sphKernels::cubicSpline>(*kernel_);
-        grad ? forceSweep<sphKernels::cubicSpline, true>(k)
-             : forceSweep<sphKernels::cubicSpline, false>(k);
+        forceSweepOf(refCast<const sphKernels::cubicSpline>(*kernel_));
     }
     else if (isA<sphKernels::wendlandC2>(*kernel_))
     {
-        const auto& k = refCast<const sphKernels::wendlandC2>(*kernel_);
-        grad ? forceSweep<sphKernels::wendlandC2, true>(k)
-             : forceSweep<sphKernels::wendlandC2, false>(k);
+        forceSweepOf(refCast<const sphKernels::wendlandC2>(*kernel_));
     }
     else
     {
-        grad ? forceSweep<sphKernel, true>(*kernel_)
-             : forceSweep<sphKernel, false>(*kernel_);
+        forceSweepOf(*kernel_);
     }
 
     const double t1 = now();
@@ -1260,6 +1277,8 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     deltaSPH_(0),
     ddHydrostatic_(true),
     ddRenormalised_(false),
+    renormalisationInterval_(1),
+    sweepsSinceMoments_(-1),
     g_(Zero),
     kernel_(),
     eos_(dict_),
@@ -1378,8 +1397,13 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
                ddRenormalised_ ? "deltaSPH"
              : deltaSPH_ > 0 ? "molteniColagrossi"
              : "none"
-           )
-        << ", pressure gradient "
+           );
+    if (ddRenormalised_ && renormalisationInterval_ > 1)
+    {
+        Info<< " (moments every " << renormalisationInterval_
+            << " force sweeps)";
+    }
+    Info<< ", pressure gradient "
         << (pressureFluidDensity_ ? "fluidDensity" : "superficialDensity")
         << ", xsph " << xsphEps_
         << (xsphContinuity_ ? " (continuity with the drift)" : "");
@@ -1777,6 +1801,8 @@ void Foam::sphCloud::evolve()
     if (time_.writeTime())
     {
         rebuild(false);
+        // and the next force sweep sums M_a afresh, as a restart does
+        sweepsSinceMoments_ = -1;
     }
     const double t8 = now();
 

@@ -180,6 +180,7 @@ Usage
     densityDiffusion { type none; }  // or molteniColagrossi; delta 0.1;
                                     // hydrostaticCorrection true;
                                     // or deltaSPH; delta 0.1;
+                                    // renormalisationInterval 1;
     timeStep        { CFL 0.2; viscous 0.125; force 0.25; wall 0.5; } // optional
     neighbourSearch { skin 0.2; cellFactor 0.5; }   // optional (skin in h)
     domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
@@ -235,7 +236,7 @@ SourceFiles
 #include "pointField.H"
 #include "scalarField.H"
 #include "vectorField.H"
-#include "symmTensor.H"
+#include "symmTensorField.H"
 #include "labelList.H"
 #include "boundBox.H"
 #include "Switch.H"
@@ -360,6 +361,19 @@ private:
             //  rho0 in 14 s while rho stayed at rho0
             bool ddRenormalised_;
 
+            //- delta-SPH: force sweeps between two sums of the moment
+            //  matrix M_a (1: every sweep, Antuono et al.).  M_a depends
+            //  on the positions only and changes by the neighbours'
+            //  relative displacement over h: a few 1e-3 per step.  Its
+            //  six pair sums are half the cost of the renormalised
+            //  gradient.  Summed afresh at the first sweep of a run, the
+            //  first after each write time and after particles were
+            //  added, so that a restart repeats the run
+            label renormalisationInterval_;
+
+            //- Force sweeps since the last sum of M_a (-1: due)
+            label sweepsSinceMoments_;
+
             //- Gravity
             vector g_;
 
@@ -456,6 +470,10 @@ private:
             //  (delta-SPH only, else empty): the density sweep of the next
             //  step subtracts its linear field
             vectorField gradRho_;
+
+            //- M_a^-1 of the last sum of the moments, or I where M_a is
+            //  not invertible (delta-SPH only, else empty)
+            symmTensorField invMoments_;
 
             //- XSPH correction being evaluated (swapped with the above);
             //  the acceleration being evaluated is kept in the velocity
@@ -671,9 +689,14 @@ private:
         //- Pressure and viscous sweep: the new acceleration (with gravity
         //  and fInt) into sux_, suy_, suz_ (see newAcceleration)
         //- With RenormalisedGradient also the renormalised gradient of
-        //  rhoBar/eps into gradRho_
-        template<class Kernel, bool RenormalisedGradient>
+        //  rhoBar/eps into gradRho_, with SumMoments after summing M_a
+        //  afresh (else with invMoments_ of the last sum)
+        template<class Kernel, bool RenormalisedGradient, bool SumMoments>
         void forceSweep(const Kernel& kernel);
+
+        //- Force sweep of the kernel's type
+        template<class Kernel>
+        void forceSweepOf(const Kernel& kernel);
 
         //- Shepard-filtered density sum m W/sum V W into drhodt_
         template<class Kernel>

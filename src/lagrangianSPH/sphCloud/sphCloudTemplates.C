@@ -297,7 +297,29 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 }
 
 
-template<class Kernel, bool RenormalisedGradient>
+template<class Kernel>
+void Foam::sphCloud::forceSweepOf(const Kernel& kernel)
+{
+    if (!ddRenormalised_)
+    {
+        forceSweep<Kernel, false, false>(kernel);
+        return;
+    }
+
+    // M_a due: see renormalisationInterval_
+    const bool moments =
+        sweepsSinceMoments_ < 0
+     || sweepsSinceMoments_ + 1 >= renormalisationInterval_
+     || invMoments_.size() != size();
+    sweepsSinceMoments_ = moments ? 0 : sweepsSinceMoments_ + 1;
+
+    moments
+      ? forceSweep<Kernel, true, true>(kernel)
+      : forceSweep<Kernel, true, false>(kernel);
+}
+
+
+template<class Kernel, bool RenormalisedGradient, bool SumMoments>
 void Foam::sphCloud::forceSweep(const Kernel& kernel)
 {
     using namespace sphPairTerms;
@@ -323,10 +345,11 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
         RenormalisedGradient ? sRhoI_.cdata() : invRho;
 
     // Accumulators: acceleration x y z (, with the gradient: G_a =
-    // sum_b V_b (rho_b - rho_a) grad_a W_ab x y z and the moments
-    // M_a = sum_b V_b (r_b - r_a) grad_a W_ab xx xy xz yy yz zz, the
-    // identity in the bulk)
-    const label nT = setupPairWindows(R, RenormalisedGradient ? 12 : 3);
+    // sum_b V_b (rho_b - rho_a) grad_a W_ab x y z, and with SumMoments the
+    // moments M_a = sum_b V_b (r_b - r_a) grad_a W_ab xx xy xz yy yz zz,
+    // the identity in the bulk)
+    const label nT =
+        setupPairWindows(R, SumMoments ? 12 : RenormalisedGradient ? 6 : 3);
 
     #pragma omp parallel num_threads(nT) if(nT > 1)
     for (label t = threadIndex(); t < nT; t += threadCount())
@@ -338,12 +361,12 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
         scalar* __restrict__ aGx = RenormalisedGradient ? pairWindow(t, 3) : aX;
         scalar* __restrict__ aGy = RenormalisedGradient ? pairWindow(t, 4) : aX;
         scalar* __restrict__ aGz = RenormalisedGradient ? pairWindow(t, 5) : aX;
-        scalar* __restrict__ aMxx = RenormalisedGradient ? pairWindow(t, 6) : aX;
-        scalar* __restrict__ aMxy = RenormalisedGradient ? pairWindow(t, 7) : aX;
-        scalar* __restrict__ aMxz = RenormalisedGradient ? pairWindow(t, 8) : aX;
-        scalar* __restrict__ aMyy = RenormalisedGradient ? pairWindow(t, 9) : aX;
-        scalar* __restrict__ aMyz = RenormalisedGradient ? pairWindow(t, 10) : aX;
-        scalar* __restrict__ aMzz = RenormalisedGradient ? pairWindow(t, 11) : aX;
+        scalar* __restrict__ aMxx = SumMoments ? pairWindow(t, 6) : aX;
+        scalar* __restrict__ aMxy = SumMoments ? pairWindow(t, 7) : aX;
+        scalar* __restrict__ aMxz = SumMoments ? pairWindow(t, 8) : aX;
+        scalar* __restrict__ aMyy = SumMoments ? pairWindow(t, 9) : aX;
+        scalar* __restrict__ aMyz = SumMoments ? pairWindow(t, 10) : aX;
+        scalar* __restrict__ aMzz = SumMoments ? pairWindow(t, 11) : aX;
 
         for (label i = off; i < pairBegin_[t + 1]; ++i)
         {
@@ -420,33 +443,37 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                             const scalar qx = dr*dx;
                             const scalar qy = dr*dy;
                             const scalar qz = dr*dz;
-                            const scalar mx = -f*dx;
-                            const scalar my = -f*dy;
-                            const scalar mz = -f*dz;
-                            const scalar mxx = mx*dx;
-                            const scalar mxy = mx*dy;
-                            const scalar mxz = mx*dz;
-                            const scalar myy = my*dy;
-                            const scalar myz = my*dz;
-                            const scalar mzz = mz*dz;
                             lGx += vj*qx;
                             lGy += vj*qy;
                             lGz += vj*qz;
-                            lMxx += vj*mxx;
-                            lMxy += vj*mxy;
-                            lMxz += vj*mxz;
-                            lMyy += vj*myy;
-                            lMyz += vj*myz;
-                            lMzz += vj*mzz;
                             aGx[j - off] += vi*qx;
                             aGy[j - off] += vi*qy;
                             aGz[j - off] += vi*qz;
-                            aMxx[j - off] += vi*mxx;
-                            aMxy[j - off] += vi*mxy;
-                            aMxz[j - off] += vi*mxz;
-                            aMyy[j - off] += vi*myy;
-                            aMyz[j - off] += vi*myz;
-                            aMzz[j - off] += vi*mzz;
+
+                            if (SumMoments)
+                            {
+                                const scalar mx = -f*dx;
+                                const scalar my = -f*dy;
+                                const scalar mz = -f*dz;
+                                const scalar mxx = mx*dx;
+                                const scalar mxy = mx*dy;
+                                const scalar mxz = mx*dz;
+                                const scalar myy = my*dy;
+                                const scalar myz = my*dz;
+                                const scalar mzz = mz*dz;
+                                lMxx += vj*mxx;
+                                lMxy += vj*mxy;
+                                lMxz += vj*mxz;
+                                lMyy += vj*myy;
+                                lMyz += vj*myz;
+                                lMzz += vj*mzz;
+                                aMxx[j - off] += vi*mxx;
+                                aMxy[j - off] += vi*mxy;
+                                aMxz[j - off] += vi*mxz;
+                                aMyy[j - off] += vi*myy;
+                                aMyz[j - off] += vi*myz;
+                                aMzz[j - off] += vi*mzz;
+                            }
                         }
                     }
 
@@ -474,6 +501,9 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                 aGx[i - off] += Gx;
                 aGy[i - off] += Gy;
                 aGz[i - off] += Gz;
+            }
+            if (SumMoments)
+            {
                 aMxx[i - off] += Mxx;
                 aMxy[i - off] += Mxy;
                 aMxz[i - off] += Mxz;
@@ -506,18 +536,22 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
             (
                 pairSum(nT, 3, i), pairSum(nT, 4, i), pairSum(nT, 5, i)
             );
-            const symmTensor M
-            (
-                pairSum(nT, 6, i), pairSum(nT, 7, i), pairSum(nT, 8, i),
-                pairSum(nT, 9, i), pairSum(nT, 10, i),
-                pairSum(nT, 11, i)
-            );
-            const scalar trM = tr(M);
-            const scalar d = det(M);
-            const bool invertible =
-                trM > minRenormalisationTrace
-             && 27*d > minRenormalisationIsotropy*pow3(trM);
-            gradRho_[i] = invertible ? (inv(M, d) & G) : G;
+            if (SumMoments)
+            {
+                const symmTensor M
+                (
+                    pairSum(nT, 6, i), pairSum(nT, 7, i), pairSum(nT, 8, i),
+                    pairSum(nT, 9, i), pairSum(nT, 10, i),
+                    pairSum(nT, 11, i)
+                );
+                const scalar trM = tr(M);
+                const scalar d = det(M);
+                const bool invertible =
+                    trM > minRenormalisationTrace
+                 && 27*d > minRenormalisationIsotropy*pow3(trM);
+                invMoments_[i] = invertible ? inv(M, d) : symmTensor::I;
+            }
+            gradRho_[i] = invMoments_[i] & G;
         }
     }
 }

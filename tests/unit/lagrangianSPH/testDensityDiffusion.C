@@ -343,4 +343,66 @@ TEST(densityDiffusion, deltaSphLeavesALinearFieldAlone)
 }
 
 
+
+TEST(densityDiffusion, sparseMomentsFollowTheGradientOfEverySweep)
+{
+    // renormalisationInterval 5: M_a of the first sweep serves the next
+    // four.  The free cube of the linear field expands (its density
+    // spans 0.85-1.15 rho0), so its particles move; the stale M_a departs
+    // from the fresh one by the neighbours' relative displacement over h,
+    // and so does the gradient.
+    linearCube every("{ type deltaSPH; delta 0.1; }", linearGradient);
+    linearCube sparse
+    (
+        "{ type deltaSPH; delta 0.1; renormalisationInterval 5; }",
+        linearGradient
+    );
+    const pointField x0(every.fluid->positions());
+    Map<label> slot0;
+    forAll(every.fluid->ids(), i)
+    {
+        slot0.insert(every.fluid->ids()[i], i);
+    }
+
+    // updateRates() made two sweeps; three steps make the 5th
+    for (label s = 0; s < 3; ++s)
+    {
+        sphTest::step(*every.runTime, *every.walls, *every.fluid);
+        sphTest::step(*sparse.runTime, *sparse.walls, *sparse.fluid);
+    }
+    ASSERT_EQ(every.fluid->size(), sparse.fluid->size());
+    ASSERT_EQ(every.fluid->ids(), sparse.fluid->ids());
+
+    // Largest displacement since the sum, by id (storage order may change)
+    scalar disp = 0;
+    forAll(every.fluid->positions(), i)
+    {
+        disp = max
+        (
+            disp,
+            mag
+            (
+                every.fluid->positions()[i]
+              - x0[slot0[every.fluid->ids()[i]]]
+            )
+        );
+    }
+    const scalar h = every.fluid->h();
+    const scalar g = every.fluid->rho0()*mag(linearGradient);
+    const scalar diff = max
+    (
+        mag(every.fluid->densityGradient() - sparse.fluid->densityGradient())
+    );
+
+    Info<< "sparse moments: largest difference of the gradient "
+        << diff/g << " of |grad rho|, largest displacement " << disp/h
+        << " h" << endl;
+
+    // The interval is honoured (M_a stale), and its error is of the order
+    // of the relative displacement: 2 disp/h bounds the neighbours' one
+    EXPECT_GT(disp, 0);
+    EXPECT_GT(diff, 0.01*g*(2*disp/h));
+    EXPECT_LT(diff, 2*g*(2*disp/h));
+}
+
 // ************************************************************************* //

@@ -372,6 +372,19 @@ TEST(sphCloud, restartContinuesExactlyWithDeltaSph)
 }
 
 
+TEST(sphCloud, restartContinuesExactlyWithSparseMoments)
+{
+    // The moment matrix of every 3rd force sweep is not a restart field:
+    // it is summed afresh after each write time (40 steps, not a multiple
+    // of 3), in the continued run as in the restarted one
+    checkRestart
+    (
+        "densityDiffusion { type deltaSPH; delta 0.1;"
+        " renormalisationInterval 3; }"
+    );
+}
+
+
 TEST(sphCloud, removesParticlesLeavingTheDomain)
 {
     const fileName dir
