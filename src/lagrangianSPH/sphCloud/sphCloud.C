@@ -164,7 +164,10 @@ void Foam::sphCloud::readParameters()
             ddDict,
             "densityDiffusion",
             wordList
-            ({"type", "delta", "hydrostaticCorrection", "renormalisationInterval"})
+            ({
+                "type", "delta", "hydrostaticCorrection",
+                "renormalisationInterval"
+            })
         );
         const word ddType(ddDict.lookupOrDefault<word>("type", "none"));
         if (ddType == "none")
