@@ -549,8 +549,12 @@ void Foam::sphCloud::resizeWork()
     {
         // New particles: no gradient until their first force sweep
         gradRho_.setSize(n, Zero);
-        // and M_a summed afresh in the next one
-        invMoments_.setSize(n, symmTensor::I);
+        // and M_a summed afresh in the next one (kept between sums only
+        // when they are sparse)
+        if (renormalisationInterval_ > 1)
+        {
+            invMoments_.setSize(n, symmTensor::I);
+        }
         sweepsSinceMoments_ = -1;
     }
 

@@ -472,7 +472,8 @@ private:
             vectorField gradRho_;
 
             //- M_a^-1 of the last sum of the moments, or I where M_a is
-            //  not invertible (delta-SPH only, else empty)
+            //  not invertible (delta-SPH with renormalisationInterval > 1
+            //  only, else empty)
             symmTensorField invMoments_;
 
             //- XSPH correction being evaluated (swapped with the above);

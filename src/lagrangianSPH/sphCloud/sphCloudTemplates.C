@@ -549,9 +549,18 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                 const bool invertible =
                     trM > minRenormalisationTrace
                  && 27*d > minRenormalisationIsotropy*pow3(trM);
-                invMoments_[i] = invertible ? inv(M, d) : symmTensor::I;
+                const symmTensor invM =
+                    invertible ? inv(M, d) : symmTensor::I;
+                if (invMoments_.size())
+                {
+                    invMoments_[i] = invM;
+                }
+                gradRho_[i] = invM & G;
             }
-            gradRho_[i] = invMoments_[i] & G;
+            else
+            {
+                gradRho_[i] = invMoments_[i] & G;
+            }
         }
     }
 }
