@@ -326,6 +326,69 @@ void Foam::sphCloud::readParameters()
             << reinitInterval_ << exit(FatalIOError);
     }
 
+    // Relaxation towards the summation density: off unless asked for
+    if (dict.found("densityRelaxation"))
+    {
+        const dictionary& rDict = dict.subDict("densityRelaxation");
+        checkKeywords
+        (
+            rDict,
+            "densityRelaxation",
+            wordList({"timeScale", "maxCentroidOffset", "minFluidFraction"})
+        );
+        if (!rDict.found("timeScale"))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'densityRelaxation/timeScale' is missing (s, well"
+                << " above the acoustic period L/c of the fluid)"
+                << exit(FatalIOError);
+        }
+        relaxTimeScale_ = rDict.get<scalar>("timeScale");
+        relaxMaxOffset_ =
+            rDict.lookupOrDefault<scalar>("maxCentroidOffset", 0.1);
+        relaxMinFluidFraction_ =
+            rDict.lookupOrDefault<scalar>("minFluidFraction", 0.95);
+        if (!(relaxTimeScale_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'densityRelaxation/timeScale' must be > 0, got "
+                << relaxTimeScale_ << exit(FatalIOError);
+        }
+        if (!(relaxMaxOffset_ > 0 && relaxMaxOffset_ <= 1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'densityRelaxation/maxCentroidOffset' must be in"
+                << " (0, 1], got " << relaxMaxOffset_ << exit(FatalIOError);
+        }
+        if (!(relaxMinFluidFraction_ >= 0 && relaxMinFluidFraction_ < 1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'densityRelaxation/minFluidFraction' must be in"
+                << " [0, 1), got " << relaxMinFluidFraction_
+                << exit(FatalIOError);
+        }
+
+        // The kernel summed over the initial lattice
+        const scalar support = kernel_->support();
+        const label nc = label(support/dx_) + 1;
+        scalar sum = 0;
+        for (label a = -nc; a <= nc; ++a)
+        {
+            for (label b = -nc; b <= nc; ++b)
+            {
+                for (label c = -nc; c <= nc; ++c)
+                {
+                    const scalar r = dx_*Foam::sqrt(scalar(a*a + b*b + c*c));
+                    if (r < support)
+                    {
+                        sum += kernel_->W(r);
+                    }
+                }
+            }
+        }
+        latticeKernelSum_ = sum*pow3(dx_);
+    }
+
     // Settling
     if (dict.found("damping"))
     {
@@ -907,23 +970,23 @@ void Foam::sphCloud::calcDensityRates()
     if (isA<sphKernels::cubicSpline>(*kernel_))
     {
         const auto& k = refCast<const sphKernels::cubicSpline>(*kernel_);
-        grad ? densitySweep<sphKernels::cubicSpline, true, true>(k)
-      : diffusion ? densitySweep<sphKernels::cubicSpline, true, false>(k)
-      : densitySweep<sphKernels::cubicSpline, false, false>(k);
+        grad ? densitySweepOf<sphKernels::cubicSpline, true, true>(k)
+      : diffusion ? densitySweepOf<sphKernels::cubicSpline, true, false>(k)
+      : densitySweepOf<sphKernels::cubicSpline, false, false>(k);
     }
     else if (isA<sphKernels::wendlandC2>(*kernel_))
     {
         const auto& k = refCast<const sphKernels::wendlandC2>(*kernel_);
-        grad ? densitySweep<sphKernels::wendlandC2, true, true>(k)
-      : diffusion ? densitySweep<sphKernels::wendlandC2, true, false>(k)
-      : densitySweep<sphKernels::wendlandC2, false, false>(k);
+        grad ? densitySweepOf<sphKernels::wendlandC2, true, true>(k)
+      : diffusion ? densitySweepOf<sphKernels::wendlandC2, true, false>(k)
+      : densitySweepOf<sphKernels::wendlandC2, false, false>(k);
     }
     else
     {
         // Any other kernel: through its virtual functions
-        grad ? densitySweep<sphKernel, true, true>(*kernel_)
-      : diffusion ? densitySweep<sphKernel, true, false>(*kernel_)
-      : densitySweep<sphKernel, false, false>(*kernel_);
+        grad ? densitySweepOf<sphKernel, true, true>(*kernel_)
+      : diffusion ? densitySweepOf<sphKernel, true, false>(*kernel_)
+      : densitySweepOf<sphKernel, false, false>(*kernel_);
     }
 
     timings_.forces += now() - t0;
@@ -1300,6 +1363,10 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
     reinitInterval_(0),
+    relaxTimeScale_(0),
+    relaxMaxOffset_(0.1),
+    relaxMinFluidFraction_(0.95),
+    latticeKernelSum_(1),
     dampingEnd_(-GREAT),
     dampingTimeScale_(1),
     domain_(),
@@ -1409,6 +1476,11 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     {
         Info<< " (moments every " << renormalisationInterval_
             << " force sweeps)";
+    }
+    if (relaxTimeScale_ > 0)
+    {
+        Info<< ", density relaxation (time scale " << relaxTimeScale_
+            << " s, lattice kernel sum " << latticeKernelSum_ << ")";
     }
     Info<< ", pressure gradient "
         << (pressureFluidDensity_ ? "fluidDensity" : "superficialDensity")

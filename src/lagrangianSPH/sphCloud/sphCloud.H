@@ -50,7 +50,15 @@ Description
     al. (2019), or delta-SPH (Antuono et al. 2010), which subtracts the
     renormalised density gradient and so keeps the bulk's density
     consistent with its particle spacing where the kernel is cut (see
-    sphCloudTemplates.C).  The XSPH sum is the paper's wherever its weight
+    sphCloudTemplates.C).  A diffusion still moves density without moving
+    particles, and over many acoustic periods the bulk's density drifts
+    from its spacing (the drum's pool spread by 30 % in 40 s at rho0);
+    densityRelaxation adds (rhoSum_a - rhoBar_a)/tau to the continuity,
+    rhoSum_a = sum_b m_b W_ab/(sum W dx^3 of the lattice), where the
+    kernel is full (centroid offset below maxCentroidOffset, weighted
+    linearly), eps above minFluidFraction and the particle has
+    neighbours, and so ties the pressure to the spacing on the time
+    scale tau.  The XSPH sum is the paper's wherever its weight
     S_a = sum_b m_b/rhoHat_ab W_ab is below 1 (0.855 in the bulk at
     h = 1.3 dx); where particles crowd (in a bed whose grains have not
     displaced the fluid particles, V = m/rhoBar grows as 1/eps and S_a is
@@ -187,6 +195,12 @@ Usage
     densityRange    (0.5 2);        // optional: rho/(eps rho0) allowed
     damping         { endTime 0.3; timeScale 0.02; } // optional settling
     densityReinitialisation { interval 20; }      // optional Shepard filter
+    densityRelaxation               // optional: towards sum_b m_b W_ab
+    {
+        timeScale       0.2;        // s, well above the acoustic period
+        maxCentroidOffset 0.1;      // optional: none where the kernel is cut
+        minFluidFraction 0.95;      // optional: none in beds of grains
+    }
     profiling       false;          // optional: time split at write times
     minParallelSize 8192;           // optional: smaller clouds on 1 thread
 
@@ -409,6 +423,19 @@ private:
             //- Shepard density re-initialisation every reinitInterval_
             //  steps (0: never)
             label reinitInterval_;
+
+            //- Relaxation of the bulk's density towards its summation
+            //  density sum_b m_b W_ab (densityRelaxation): time scale
+            //  (0: off), the centroid offset at which it stops acting,
+            //  the fluid fraction below which it stops acting
+            scalar relaxTimeScale_;
+            scalar relaxMaxOffset_;
+            scalar relaxMinFluidFraction_;
+
+            //- sum_b W_ab dx^3 over the initial lattice (0.9973 for the
+            //  cubic spline at h = 1.3 dx): the summation density of the
+            //  lattice at rest is rho0
+            scalar latticeKernelSum_;
 
             //- Settling: velocity relaxation until dampingEnd_
             scalar dampingEnd_;
@@ -684,8 +711,18 @@ private:
         }
 
         //- Continuity and XSPH sweep: drhodt_ and dxsphNew_
-        template<class Kernel, bool DensityDiffusion, bool RenormalisedGradient>
+        template
+        <
+            class Kernel,
+            bool DensityDiffusion,
+            bool RenormalisedGradient,
+            bool Relaxation
+        >
         void densitySweep(const Kernel& kernel);
+
+        //- densitySweep with or without the density relaxation
+        template<class Kernel, bool DensityDiffusion, bool RenormalisedGradient>
+        void densitySweepOf(const Kernel& kernel);
 
         //- Pressure and viscous sweep: the new acceleration (with gravity
         //  and fInt) into sux_, suy_, suz_ (see newAcceleration)

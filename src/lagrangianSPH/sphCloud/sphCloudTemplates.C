@@ -76,6 +76,24 @@ void Foam::sphCloud::permute(List<Type>& f, const label n)
 
 
 template<class Kernel, bool DensityDiffusion, bool RenormalisedGradient>
+void Foam::sphCloud::densitySweepOf(const Kernel& kernel)
+{
+    relaxTimeScale_ > 0
+  ? densitySweep<Kernel, DensityDiffusion, RenormalisedGradient, true>(kernel)
+  : densitySweep<Kernel, DensityDiffusion, RenormalisedGradient, false>
+    (
+        kernel
+    );
+}
+
+
+template
+<
+    class Kernel,
+    bool DensityDiffusion,
+    bool RenormalisedGradient,
+    bool Relaxation
+>
 void Foam::sphCloud::densitySweep(const Kernel& kernel)
 {
     using namespace sphPairTerms;
@@ -119,7 +137,9 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar* __restrict__ gz = RenormalisedGradient ? sGz_.cdata() : z;
 
     // Accumulators: continuity, XSPH x y z, XSPH weight (, diffusion)
-    const label nComp = DensityDiffusion ? 6 : 5;
+    // (, relaxation: sum_b m_b W_ab, sum_b m_b (r_b - r_a) W_ab)
+    const label cRelax = DensityDiffusion ? 6 : 5;
+    const label nComp = Relaxation ? cRelax + 4 : cRelax;
     const label nT = setupPairWindows(R, nComp);
 
     #pragma omp parallel num_threads(nT) if(nT > 1)
@@ -132,6 +152,10 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
         scalar* __restrict__ aVz = pairWindow(t, 3);
         scalar* __restrict__ aS = pairWindow(t, 4);
         scalar* __restrict__ aD = DensityDiffusion ? pairWindow(t, 5) : aR;
+        scalar* __restrict__ aW = Relaxation ? pairWindow(t, cRelax) : aR;
+        scalar* __restrict__ aCx = Relaxation ? pairWindow(t, cRelax + 1) : aR;
+        scalar* __restrict__ aCy = Relaxation ? pairWindow(t, cRelax + 2) : aR;
+        scalar* __restrict__ aCz = Relaxation ? pairWindow(t, cRelax + 3) : aR;
 
         for (label i = off; i < pairBegin_[t + 1]; ++i)
         {
@@ -154,6 +178,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             const scalar gzi = RenormalisedGradient ? gz[i] : 0;
 
             scalar sumR = 0, sumD = 0, sumS = 0, vx = 0, vy = 0, vz = 0;
+            scalar sumW = 0, cx = 0, cy = 0, cz = 0;
 
             // Each pair once: the partners after i in storage order
             forAllRanges
@@ -169,8 +194,10 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                     }
 
                     scalar lR = 0, lD = 0, lS = 0, lVx = 0, lVy = 0, lVz = 0;
+                    scalar lW = 0, lCx = 0, lCy = 0, lCz = 0;
 
-                    #pragma omp simd reduction(+:lR, lD, lS, lVx, lVy, lVz)
+                    #pragma omp simd \
+                        reduction(+:lR, lD, lS, lVx, lVy, lVz, lW, lCx, lCy, lCz)
                     for (label j = b; j < e; ++j)
                     {
                         const scalar dx = xi - x[j];
@@ -229,6 +256,20 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                             lD += mj*invRho[j]*dc;
                             aD[j - off] -= vi*dc;
                         }
+
+                        if (Relaxation)
+                        {
+                            // Summation density and the centroid of the
+                            // kernel's mass (r_a - r_b = (dx dy dz))
+                            lW += mj*w;
+                            aW[j - off] += mi*w;
+                            lCx -= mj*w*dx;
+                            lCy -= mj*w*dy;
+                            lCz -= mj*w*dz;
+                            aCx[j - off] += mi*w*dx;
+                            aCy[j - off] += mi*w*dy;
+                            aCz[j - off] += mi*w*dz;
+                        }
                     }
 
                     sumR += lR;
@@ -237,6 +278,10 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                     vx += lVx;
                     vy += lVy;
                     vz += lVz;
+                    sumW += lW;
+                    cx += lCx;
+                    cy += lCy;
+                    cz += lCz;
                 },
                 firstPartnerRow(i)
             );
@@ -250,8 +295,21 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             {
                 aD[i - off] += sumD;
             }
+            if (Relaxation)
+            {
+                aW[i - off] += sumW;
+                aCx[i - off] += cx;
+                aCy[i - off] += cy;
+                aCz[i - off] += cz;
+            }
         }
     }
+
+    // The kernel's own weight W(0) (the particle's part of sum m W)
+    scalar w0 = 0, f0 = 0;
+    kernel.evaluate(0, w0, f0);
+    const scalar invTau = Relaxation ? 1/relaxTimeScale_ : 0;
+    const scalar dx3 = pow3(dx_);
 
     // Sum of the windows in thread order
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
@@ -293,6 +351,46 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             DensityDiffusion
           ? sumR + ddCoeff*eps_[i]*pairSum(nT, 5, i)
           : sumR;
+
+        if (Relaxation)
+        {
+            // Towards the summation density sum_b m_b W_ab (per lattice
+            // sum of the kernel), where the kernel is full: the centroid
+            // offset |sum_b m_b r_ba W_ab|/(h sum_b m_b W_ab) is 0 in the
+            // bulk, 0.011 one spacing below a free surface or a wall (the
+            // sum short by 0.7 %), 0.24 on it (23 %), and does not
+            // change with the spacing, which the sum measures.  Nor where
+            // grains are (the fluid particles in a bed keep no spacing
+            // that eps would set), nor for particles with almost no
+            // neighbours (a drop, a splash)
+            const scalar sw = pairSum(nT, cRelax, i) + mass_[i]*w0;
+            const scalar offset =
+                mag
+                (
+                    vector
+                    (
+                        pairSum(nT, cRelax + 1, i),
+                        pairSum(nT, cRelax + 2, i),
+                        pairSum(nT, cRelax + 3, i)
+                    )
+                )/(h_*sw);
+            const scalar numberRatio = sw*dx3/(latticeKernelSum_*mass_[i]);
+            const scalar weight =
+                max(1 - offset/relaxMaxOffset_, scalar(0))
+               *min(max((numberRatio - 0.3)/0.2, scalar(0)), scalar(1))
+               *min
+                (
+                    max
+                    (
+                        (eps_[i] - relaxMinFluidFraction_)
+                       /(1 - relaxMinFluidFraction_ + VSMALL),
+                        scalar(0)
+                    ),
+                    scalar(1)
+                );
+            drhodt_[i] +=
+                weight*invTau*(sw/latticeKernelSum_ - rho_[i]);
+        }
     }
 }
 
