@@ -23,7 +23,10 @@
 #         volume, and their mean rho/(eps rho0), at each time folder (or
 #         the given ones): a pool whose particles pack beyond their
 #         density holds more water than its level shows (README.md,
-#         "Water that packs")
+#         "Water that packs"); with scipy also the mean of
+#         sum_b m_b W_ab/rho_a (per lattice sum of W) over the pool's
+#         particles with a full kernel: 1 where the density is what the
+#         spacing gives
 #
 #     drumPostProcess.py -study <dir> [-paper file.csv]
 #         for the cases <dir>/<label> (BS, S1 ... S9): <dir>/purity.csv
@@ -283,6 +286,7 @@ def packing(caseDir, times=None):
     yc = drumGeometryEntry(caseDir, "weirLevel", -0.05) - 0.01
     if dx is None:
         raise RuntimeError("%s: no dx in constant/drumGeometry" % caseDir)
+    h = drumGeometryEntry(caseDir, "h", 1.3*dx)
     th = math.acos(-yc/R)
     V = R*R*(th - math.sin(th)*math.cos(th))*L
     rows = []
@@ -294,10 +298,52 @@ def packing(caseDir, times=None):
         m = readIOField(os.path.join(d, "mass"), 1)
         s = (x[:, 0] > 0) & (x[:, 0] < L) & (x[:, 1] < yc)
         rows.append((t, s.sum()*dx**3/V, (rho[s]/eps[s]).mean()/(m[s]/dx**3).mean(), m[s].sum()))
-        print("t = %s s: %d fluid particles below y = %g m, %.3f per lattice"
-              " volume dx^3, rho/(eps rho0) %.4f, water %.2f kg"
-              % (t, s.sum(), yc, rows[-1][1], rows[-1][2], rows[-1][3]))
+        line = ("t = %s s: %d fluid particles below y = %g m, %.3f per lattice"
+                " volume dx^3, rho/(eps rho0) %.4f, water %.2f kg"
+                % (t, s.sum(), yc, rows[-1][1], rows[-1][2], rows[-1][3]))
+        bulk = summationRatio(x, m, rho, eps, h, dx, s)
+        if bulk is not None:
+            line += (", bulk sum m W/rho %.4f (%d particles with a full"
+                     " kernel)" % bulk)
+        print(line)
     return rows
+
+
+def cubicSplineW(r, h):
+    """The cubic spline of the tutorial (support 2h)"""
+    q = r/h
+    w = np.where(q < 1, 1 - 1.5*q*q + 0.75*q**3,
+                 np.where(q < 2, 0.25*(2 - q)**3, 0.0))
+    return w/(math.pi*h**3)
+
+
+def summationRatio(x, m, rho, eps, h, dx, select):
+    """Mean of sum_b m_b W_ab/(rho_a sum W dx^3 of the lattice) over the
+    selected particles whose kernel is full (centroid offset below 0.02 h
+    and eps > 0.999): 1 where the density is what the particle spacing
+    gives, below 1 where the water has spread at its density.  None
+    without scipy."""
+    try:
+        from scipy.spatial import cKDTree
+    except ImportError:
+        return None
+    n = int(math.ceil(2*h/dx)) + 1
+    g = np.arange(-n, n + 1)*dx
+    lx, ly, lz = np.meshgrid(g, g, g, indexing="ij")
+    lattice = cubicSplineW(np.sqrt(lx**2 + ly**2 + lz**2), h).sum()*dx**3
+    tree = cKDTree(x)
+    idx = np.nonzero(select & (eps > 0.999))[0]
+    ratios = []
+    for i in idx:
+        nb = tree.query_ball_point(x[i], 2*h)
+        d = x[nb] - x[i]
+        w = m[nb]*cubicSplineW(np.sqrt((d*d).sum(axis=1)), h)
+        sw = w.sum()
+        if np.linalg.norm((w[:, None]*d).sum(axis=0))/(h*sw) < 0.02:
+            ratios.append(sw/(lattice*rho[i]))
+    if not ratios:
+        return None
+    return float(np.mean(ratios)), len(ratios)
 
 
 # -- Plots ----------------------------------------------------------------------
