@@ -34,7 +34,16 @@
 #         the solver's wall time),
 #         one plot of removal rates per parameter family (walls, omega,
 #         lifters, solid feed, water feed) and a purity bar chart beside
-#         the paper's values, in <dir>/plots/.
+#         the paper's values, in <dir>/plots/.  With -results <archive>,
+#         the cases missing in <dir> are taken from <archive>/<label>/
+#         (as written by -archive); purity.csv names where each row is from.
+#
+#     drumPostProcess.py -archive <dir> <archive>
+#         the results of each case <dir>/<label> that ran (its joined
+#         massFlow log, counts log, drumDict and the solver's wall time) to
+#         <archive>/<label>/: a few hundred kB per case, enough for -study,
+#         so that a study run in parts (on a machine that is not free for
+#         the hours the ten cases take) can be collected as one table
 #
 #   Needs numpy; matplotlib for the plots (skipped without it).
 # -----------------------------------------------------------------------------
@@ -93,6 +102,9 @@ def load(caseDir, which=LOGNAME, fo="massFlow"):
         # writeFile appends _<time> when a log of that name exists
         for f in sorted(glob.glob(os.path.join(d, which + "*.dat"))):
             logs.append((t0, f))
+    if not logs and os.path.isfile(os.path.join(caseDir, which + ".dat")):
+        # An archived case (-archive): the joined log itself
+        logs.append((0.0, os.path.join(caseDir, which + ".dat")))
     if not logs:
         raise RuntimeError("no %s logs in %s/postProcessing/%s"
                            % (which, caseDir, fo))
@@ -130,6 +142,10 @@ def wallTime(caseDir, log="log.dempsphFoam"):
     continued after a stop appends a segment): the sum over the segments
     of the last progress report of each (to its last write time)"""
     fileName = os.path.join(caseDir, log)
+    archived = os.path.join(caseDir, "wallTime")
+    if not os.path.isfile(fileName) and os.path.isfile(archived):
+        with open(archived) as f:
+            return float(f.read().split()[0])
     if not os.path.isfile(fileName):
         return float("nan")
     total, last = 0.0, 0.0
@@ -466,16 +482,69 @@ def readPaper(fileName):
     return paper
 
 
-def study(studyDir, paperFile):
+def studyCases(studyDir, resultsDir=None):
+    """label -> case folder: the cases run in studyDir, then those of the
+    archive resultsDir that studyDir does not have"""
+    cases = {}
+    for d in glob.glob(os.path.join(studyDir, "*")):
+        if os.path.isdir(os.path.join(d, "system")):
+            cases[os.path.basename(d)] = d
+    if resultsDir:
+        for d in glob.glob(os.path.join(resultsDir, "*")):
+            lab = os.path.basename(d)
+            if lab not in cases \
+               and os.path.isfile(os.path.join(d, LOGNAME + ".dat")):
+                cases[lab] = d
+    return cases
+
+
+def caseOrder(labels):
+    return sorted(labels, key=lambda s: (s != "BS", len(s), s))
+
+
+def archive(studyDir, archiveDir):
+    """The results of the study's cases, small enough to keep (see the
+    usage above)"""
+    import shutil
+    for lab, d in sorted(studyCases(studyDir).items()):
+        out = os.path.join(archiveDir, lab)
+        tEnd = None
+        for which in (LOGNAME, "counts"):
+            logs = sorted(glob.glob(os.path.join(
+                d, "postProcessing", "massFlow", "*", which + "*.dat")))
+            try:
+                table = load(d, which)
+            except (RuntimeError, OSError) as e:
+                print("drumPostProcess: %s: %s, not archived" % (lab, e))
+                break
+            # The header of the first log, the rows of all, joined
+            with open(logs[0]) as f:
+                header = [l for l in f if l.startswith("#")]
+            names = [c.strip() for c in header[-1][1:].split("\t")]
+            os.makedirs(out, exist_ok=True)
+            with open(os.path.join(out, which + ".dat"), "w") as f:
+                f.writelines(header)
+                for row in zip(*(table[c] for c in names)):
+                    f.write("\t".join("%.15g" % v for v in row) + "\n")
+            if which == LOGNAME:
+                tEnd = table["Time"][-1] if len(table["Time"]) else None
+        if tEnd is None:
+            continue
+        shutil.copy(os.path.join(d, "system", "drumDict"), out)
+        with open(os.path.join(out, "wallTime"), "w") as f:
+            f.write("%.0f  solver wall time (s), summed over its runs, "
+                    "to t = %g s\n" % (wallTime(d), tEnd))
+        print("drumPostProcess: %s -> %s (t = %g s)" % (lab, out, tEnd))
+
+
+def study(studyDir, paperFile, resultsDir=None):
     paper = readPaper(paperFile)
-    labels = sorted(
-        (os.path.basename(d) for d in glob.glob(os.path.join(studyDir, "*"))
-         if os.path.isdir(os.path.join(d, "system"))),
-        key=lambda s: (s != "BS", len(s), s))
+    cases = studyCases(studyDir, resultsDir)
+    labels = caseOrder(cases)
     results = {}
     for lab in labels:
         try:
-            results[lab] = summary(os.path.join(studyDir, lab))
+            results[lab] = summary(cases[lab])
         except (RuntimeError, OSError) as e:
             print("drumPostProcess: %s: %s" % (lab, e))
 
@@ -488,7 +557,8 @@ def study(studyDir, paperFile):
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["label", "purity_percent", "time_s"]
                    + [k + "_g" for k in keys]
-                   + ["paper_purity_percent", "wall_time_s"])
+                   + ["paper_purity_percent", "wall_time_s",
+                      "results_from"])
         for lab in labels:
             if lab not in results:
                 continue
@@ -498,7 +568,9 @@ def study(studyDir, paperFile):
                         "%g" % r["time"]]
                        + ["%.6g" % r.get(k, float("nan")) for k in keys]
                        + ["%g" % paper[lab] if lab in paper else "",
-                          "%.0f" % r["wallTime"]])
+                          "%.0f" % r["wallTime"],
+                          "run" if os.path.dirname(cases[lab]) == studyDir
+                          else cases[lab]])
     print("drumPostProcess: %s" % out)
     with open(out) as f:
         for line in f:
@@ -516,7 +588,7 @@ def study(studyDir, paperFile):
             continue
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=False)
         for i, lab in enumerate(present):
-            d = load(os.path.join(studyDir, lab))
+            d = load(cases[lab])
             for ax, z in zip(axes, ("SRZ", "FRZ")):
                 for sp, c in (("PET", "tab:red"), ("PP", "tab:blue")):
                     k = "%s_%s_rate" % (sp, z)
@@ -556,10 +628,17 @@ def main(argv):
         return
     if argv and argv[0] == "-study":
         studyDir = argv[1] if len(argv) > 1 else "study"
-        paperFile = None
+        paperFile, resultsDir = None, None
         if "-paper" in argv:
             paperFile = argv[argv.index("-paper") + 1]
-        study(studyDir, paperFile)
+        if "-results" in argv:
+            resultsDir = argv[argv.index("-results") + 1]
+        study(studyDir, paperFile, resultsDir)
+        return
+    if argv and argv[0] == "-archive":
+        if len(argv) != 3:
+            raise SystemExit("usage: drumPostProcess.py -archive <study> <archive>")
+        archive(argv[1], argv[2])
         return
     label, paperFile = None, None
     while len(argv) > 1 and argv[0] in ("-label", "-paper"):

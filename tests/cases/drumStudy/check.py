@@ -181,10 +181,44 @@ for p in ("purity.png", "family_walls.png", "family_lifters.png",
     f = os.path.join(study, "plots", p)
     check(os.path.isfile(f) and os.path.getsize(f) > 1000, "%s written" % p)
 
+# A study collected in parts: -archive keeps each case's results, and
+# -study -results takes the cases a study folder lacks from the archive.
+# S4 only from the archive must give the row the full study gave it.
+print("drumPostProcess.py -archive, then -study -results")
+import shutil
+import subprocess
+dpp = os.path.join(A, "drumPostProcess.py")
+arch = os.path.join(A, "archive")
+part = os.path.join(A, "studyPart")
+subprocess.run([sys.executable, dpp, "-archive", study, arch], check=True,
+               stdout=subprocess.DEVNULL)
+for lab in labels:
+    size = sum(os.path.getsize(f)
+               for f in glob.glob(os.path.join(arch, lab, "*")))
+    check(os.path.isfile(os.path.join(arch, lab, "massFlow.dat"))
+          and 0 < size < 1e6,
+          "%s archived (%d bytes)" % (lab, size))
+for lab in ("S1", "S9"):
+    shutil.copytree(os.path.join(study, lab), os.path.join(part, lab))
+subprocess.run([sys.executable, dpp, "-study", part, "-paper",
+                os.path.join(A, "paperPurity.csv"), "-results", arch],
+               check=True, stdout=subprocess.DEVNULL)
+with open(os.path.join(part, "purity.csv")) as f:
+    table2 = list(csv.reader(f))
+src = table2[0].index("results_from") if "results_from" in table2[0] else -1
+check(src >= 0 and [r[0] for r in table2[1:]] == labels
+      and [r[src] for r in table2[1:]]
+      == ["run", os.path.join(arch, "S4"), "run"],
+      "rows S1 S4 S9, S4 from the archive (%s)"
+      % [(r[0], r[src]) for r in table2[1:]])
+check(src >= 0 and all(r[:src] == q[:src]
+                       for r, q in zip(table[1:], table2[1:])),
+      "the archive's rows equal the full study's, every column")
+
 if failures:
     print("FAIL %d checks: %s" % (len(failures), "; ".join(failures)))
     sys.exit(1)
 print("PASS Allrun-study -test: %d cases, each varies its own parameter and"
       " regenerates its geometry, purity.csv matches the logs, S9 feeds %.3f"
-      " times S1's water, plots written"
+      " times S1's water, plots written, the archive gives the same rows"
       % (len(labels), fed["S9"]/fed["S1"] if fed.get("S1") else float("nan")))
