@@ -266,16 +266,18 @@ void Foam::sphCloud::readParameters()
         (
             nsDict,
             "neighbourSearch",
-            wordList({"skin", "wallSkin", "cellFactor"})
+            wordList({"skin", "wallSkin", "wallCacheSkin", "cellFactor"})
         );
         skin_ = h_*nsDict.lookupOrDefault<scalar>("skin", 0.2);
         wallSkin_ = h_*nsDict.lookupOrDefault<scalar>("wallSkin", 2);
+        wallCacheSkin_ =
+            h_*nsDict.lookupOrDefault<scalar>("wallCacheSkin", 0.5);
         cellFactor = nsDict.lookupOrDefault<scalar>("cellFactor", 0.5);
-        if (!(skin_ >= 0) || !(wallSkin_ >= 0))
+        if (!(skin_ >= 0) || !(wallSkin_ >= 0) || !(wallCacheSkin_ >= 0))
         {
             FatalIOErrorInFunction(dict)
-                << "entries 'neighbourSearch/skin' and 'wallSkin' must be"
-                << " >= 0" << exit(FatalIOError);
+                << "entries 'neighbourSearch/skin', 'wallSkin' and"
+                << " 'wallCacheSkin' must be >= 0" << exit(FatalIOError);
         }
         if (!(cellFactor > 0.1 && cellFactor <= 1))
         {
@@ -608,6 +610,14 @@ void Foam::sphCloud::resizeWork()
     dxsphNew_.setSize(n, Zero);
     wallClear_.setSize(n);
     wallClear_ = 0;
+    // New particles: no cached wall triangles (the cache is only ever a
+    // superset, so dropping it changes nothing but the time)
+    const label nW = walls_.size();
+    wallCacheState_.setSize(wallCacheSkin_ > 0 ? n : 0);
+    wallCacheState_ = 0;
+    wallCacheEnd_.setSize(wallCacheState_.size()*nW);
+    wallCacheFaces_.setSize(wallCacheState_.size()*wallCacheCapacity);
+    wallCacheRef_.setSize(wallCacheState_.size()*nW);
     if (ddRenormalised_)
     {
         // New particles: no gradient until their first force sweep
@@ -755,6 +765,14 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     permute(dxsph_, n);
     permute(dxsphNew_, n);
     permute(wallClear_, n);
+    if (wallCacheState_.size())
+    {
+        const label nW = walls_.size();
+        permute(wallCacheState_, n);
+        permute(wallCacheEnd_, n, nW);
+        permute(wallCacheFaces_, n, wallCacheCapacity);
+        permute(wallCacheRef_, n, nW);
+    }
     if (gradRho_.size())
     {
         permute(gradRho_, n);
@@ -1086,8 +1104,11 @@ void Foam::sphCloud::addWallForces()
     // Largest contact stiffness (sum over a particle's contacts, as the
     // forces add): the wall's time-step bound, see wallDeltaT
     scalar kMax = 0;
+    label nQueries = 0;
+    label nSearches = 0;
 
-    #pragma omp parallel if(parallel())
+    #pragma omp parallel if(parallel()) \
+        reduction(+:nQueries) reduction(+:nSearches)
     {
         label thread = 0;
         #ifdef _OPENMP
@@ -1106,7 +1127,8 @@ void Foam::sphCloud::addWallForces()
             }
 
             contacts.clear();
-            walls_.findContacts(positions_[i], queryR, contacts);
+            ++nQueries;
+            findWallContacts(i, queryR, contacts, nSearches);
 
             scalar dMin = queryR;
             for (const wallContact& c : contacts)
@@ -1131,6 +1153,104 @@ void Foam::sphCloud::addWallForces()
     }
 
     wallStiffness_ = kMax;
+    timings_.wallQueries += nQueries;
+    timings_.wallSearches += nSearches;
+}
+
+
+void Foam::sphCloud::findWallContacts
+(
+    const label i,
+    const scalar radius,
+    DynamicList<wallContact>& contacts,
+    label& nSearches
+)
+{
+    const point& x = positions_[i];
+    const label nW = walls_.size();
+
+    // Per-thread work space of the octree searches
+    static thread_local DynamicList<label> faces;
+
+    if (wallCacheState_.size())
+    {
+        label& state = wallCacheState_[i];
+        label* end = wallCacheEnd_.begin() + i*nW;
+        point* ref = wallCacheRef_.begin() + i*nW;
+        label* cached = wallCacheFaces_.begin() + i*wallCacheCapacity;
+        const scalar skinSqr = sqr(wallCacheSkin_);
+
+        // Any triangle now within radius of the particle was within
+        // radius + skin of where it was cached, relative to each wall
+        bool valid = (state != 0);
+        for (label k = 0; valid && k < nW; ++k)
+        {
+            valid = magSqr(walls_[k].bodyPoint(x) - ref[k]) <= skinSqr;
+        }
+
+        if (!valid)
+        {
+            ++nSearches;
+            state = 1;
+            label m = 0;
+            for (label k = 0; k < nW; ++k)
+            {
+                ref[k] = walls_[k].bodyPoint(x);
+                faces.clear();
+                walls_[k].candidateFaces
+                (
+                    ref[k], radius + wallCacheSkin_, faces
+                );
+                if (m + faces.size() > wallCacheCapacity)
+                {
+                    // Too many (a corner of fine triangles): search
+                    // directly until the particle has moved on
+                    state = 2;
+                }
+                else if (state == 1)
+                {
+                    std::sort(faces.begin(), faces.end());
+                    std::copy(faces.begin(), faces.end(), cached + m);
+                    m += faces.size();
+                }
+                end[k] = m;
+            }
+        }
+
+        if (state == 1)
+        {
+            label b = 0;
+            for (label k = 0; k < nW; ++k)
+            {
+                if (end[k] > b)
+                {
+                    walls_[k].findContacts
+                    (
+                        x, radius, k,
+                        SubList<label>
+                        (
+                            wallCacheFaces_,
+                            end[k] - b,
+                            i*wallCacheCapacity + b
+                        ),
+                        contacts
+                    );
+                }
+                b = end[k];
+            }
+            return;
+        }
+    }
+
+    // Search the octrees; the same triangle order as from the cache
+    ++nSearches;
+    for (label k = 0; k < nW; ++k)
+    {
+        faces.clear();
+        walls_[k].candidateFaces(walls_[k].bodyPoint(x), radius, faces);
+        std::sort(faces.begin(), faces.end());
+        walls_[k].findContacts(x, radius, k, faces, contacts);
+    }
 }
 
 
@@ -1383,6 +1503,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     maxDisp_(0),
     skin_(0),
     wallSkin_(0),
+    wallCacheSkin_(0),
     searchList_(),
     searchListValid_(false),
     nRemoved_(0),

@@ -190,7 +190,13 @@ Usage
                                     // or deltaSPH; delta 0.1;
                                     // renormalisationInterval 1;
     timeStep        { CFL 0.2; viscous 0.125; force 0.25; wall 0.5; } // optional
-    neighbourSearch { skin 0.2; cellFactor 0.5; }   // optional (skin in h)
+    neighbourSearch                 // optional (skins in h)
+    {
+        skin 0.2; cellFactor 0.5;
+        wallSkin 2;                 // extra range of the wall queries
+        wallCacheSkin 0.5;          // movement allowed to a particle's
+                                    // cached wall triangles (0: none)
+    }
     domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
     densityRange    (0.5 2);        // optional: rho/(eps rho0) allowed
     damping         { endTime 0.3; timeScale 0.02; } // optional settling
@@ -291,6 +297,9 @@ public:
     //- Most accumulators of a pair loop
     static constexpr label maxPairComponents = 12;
 
+    //- Wall triangles cached per particle (findWallContacts)
+    static constexpr label wallCacheCapacity = 32;
+
     //- delta-SPH: the plain density gradient replaces the renormalised
     //  one where the moment matrix M_a (the identity in the bulk) has a
     //  trace below minRenormalisationTrace (3 in the bulk, 0.375 at a
@@ -312,6 +321,8 @@ public:
         label nRebuilds = 0;        //- neighbour-search rebuilds
         scalar cpu = 0;             //- process CPU seconds of evolve()
         scalar cpuForces = 0;       //- process CPU seconds of pair loops
+        scalar wallQueries = 0;     //- particles' wall-contact queries
+        scalar wallSearches = 0;    //- of which searched the octrees
 
         scalar total() const
         {
@@ -512,6 +523,20 @@ private:
             //  that spares most particles the wall query)
             scalarField wallClear_;
 
+            //- The wall triangles near each particle, so that a particle
+            //  at a wall does not search the walls' octrees every step:
+            //  per particle, wallCacheCapacity triangle slots, wall by wall
+            //  in ascending order (wallCacheFaces_), the end of each
+            //  wall's run (wallCacheEnd_, nWalls per particle), the
+            //  particle's body-frame point of each wall when they were
+            //  found (wallCacheRef_, nWalls per particle) and the state
+            //  (wallCacheState_: 0 none, 1 cached, 2 too many triangles:
+            //  searched directly until it has moved)
+            labelList wallCacheState_;
+            labelList wallCacheEnd_;
+            labelList wallCacheFaces_;
+            List<point> wallCacheRef_;
+
 
         // Pair-loop data (unit-stride copies of the predicted state)
 
@@ -571,6 +596,10 @@ private:
 
             //- Extra range of the wall queries
             scalar wallSkin_;
+
+            //- Body-frame movement allowed to a particle since its wall
+            //  triangles were cached (0: no cache)
+            scalar wallCacheSkin_;
 
             //- Cell list of support-sized cells on the current positions,
             //  for the coupling's cross queries (built on demand)
@@ -690,6 +719,10 @@ private:
         template<class Type>
         void permute(List<Type>& f, const label n);
 
+        //- permute for stride entries per particle
+        template<class Type>
+        void permute(List<Type>& f, const label n, const label stride);
+
         //- Fill the pair-loop arrays: positions, the velocity U +
         //  dtPredict dUdt, the density (and for the force sweep the
         //  pressure terms), with padding past the last particle
@@ -749,6 +782,22 @@ private:
 
         //- Add the Monaghan wall forces to the new acceleration
         void addWallForces();
+
+        //- Append the wall contacts of particle i within radius, wall by
+        //  wall and triangle by triangle in ascending order: from its
+        //  cached triangles while it has moved less than wallCacheSkin_
+        //  relative to every wall since they were found (a superset of
+        //  those within radius, so the contacts are exactly those of a
+        //  search), else from the walls' octrees (caching the triangles
+        //  within radius + wallCacheSkin_).  Thread-safe per particle.
+        //  Counts the octree searches in nSearches.
+        void findWallContacts
+        (
+            const label i,
+            const scalar radius,
+            DynamicList<wallContact>& contacts,
+            label& nSearches
+        );
 
         //- Time-step bound of the stiffest wall contact,
         //  wall/sqrt(-df/dr), GREAT without one

@@ -286,6 +286,9 @@ void Foam::sphCloud::reportTimings(Ostream& os) const
         << " %), integration " << t.integration << " s ("
         << 100*t.integration/total << " %), output " << t.output << " s ("
         << 100*t.output/total << " %)" << nl
+        << "    wall queries " << t.wallQueries << ", of which searched the"
+        << " walls' octrees " << t.wallSearches << " ("
+        << 100*t.wallSearches/max(t.wallQueries, scalar(1)) << " %)" << nl
         << "    memory: peak " << hwm << " kB, "
         << 1024.0*(hwm - baseMemory_)/max(size(), label(1))
         << " B/particle above the " << baseMemory_

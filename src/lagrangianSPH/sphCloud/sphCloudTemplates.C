@@ -75,6 +75,24 @@ void Foam::sphCloud::permute(List<Type>& f, const label n)
 }
 
 
+template<class Type>
+void Foam::sphCloud::permute(List<Type>& f, const label n, const label stride)
+{
+    List<Type> tmp(n*stride);
+
+    #pragma omp parallel for schedule(static) if(parallel())
+    for (label k = 0; k < n; ++k)
+    {
+        const label from = order_[k]*stride;
+        for (label s = 0; s < stride; ++s)
+        {
+            tmp[k*stride + s] = f[from + s];
+        }
+    }
+    f.transfer(tmp);
+}
+
+
 template<class Kernel, bool DensityDiffusion, bool RenormalisedGradient>
 void Foam::sphCloud::densitySweepOf(const Kernel& kernel)
 {

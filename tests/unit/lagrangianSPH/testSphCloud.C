@@ -657,4 +657,103 @@ TEST(sphCloud, driftThroughWallIsUndone)
 }
 
 
+
+namespace
+{
+
+//- The small dam break in its tank, the tank turning about y at omega
+//  rad/s (at 2 rad/s its corners move 11 mm in 400 steps, the floor under
+//  the fluid about 8 mm, against a cache skin of h/2 = 6.5 mm: particles
+//  search again as the wall moves): the state after nSteps, by id
+struct turningTankRun
+{
+    vectorField X, U;
+    scalarField R;
+    sphCloud::timings timing;
+
+    turningTankRun
+    (
+        const std::string& neighbourSearch,
+        const label nSteps,
+        const std::string& omega
+    )
+    {
+        const fileName dir
+        (
+            damBreakCase(1000000, "startTime", neighbourSearch)
+        );
+        autoPtr<Time> runTime(sphTest::makeTime(dir));
+        autoPtr<wallList> walls
+        (
+            sphTest::makeWalls
+            (
+                *runTime,
+                "tank { file \"tank.stl\"; "
+                "solidBodyMotionFunction rotatingMotion; "
+                "origin (0.1 0.02 0.1); axis (0 1 0); omega " + omega + "; }"
+            )
+        );
+        sphCloud fluid(*runTime, *walls);
+        for (label s = 0; s < nSteps; ++s)
+        {
+            sphTest::step(*runTime, *walls, fluid);
+        }
+        const labelList& ids = fluid.ids();
+        X.setSize(ids.size());
+        U.setSize(ids.size());
+        R.setSize(ids.size());
+        forAll(ids, i)
+        {
+            X[ids[i]] = fluid.positions()[i];
+            U[ids[i]] = fluid.U()[i];
+            R[ids[i]] = fluid.rho()[i];
+        }
+        timing = fluid.timing();
+    }
+};
+
+} // End anonymous namespace
+
+
+TEST(sphCloud, wallCacheGivesTheContactsOfASearch)
+{
+    // A particle at a wall keeps the triangles within its query radius +
+    // wallCacheSkin and uses them while it has moved less than that skin
+    // relative to each wall (here the walls turn): a superset of the
+    // triangles a search would find, taken in the same order, so the
+    // contacts and the run are the same bit for bit, with a fraction of
+    // the octree searches
+    for (const std::string skin : {"wallSkin 2;", "wallSkin 0.25;"})
+    {
+        SCOPED_TRACE(skin);
+        const turningTankRun searched
+        (
+            "neighbourSearch { " + skin + " wallCacheSkin 0; }", 400, "2"
+        );
+        const turningTankRun cached
+        (
+            "neighbourSearch { " + skin + " }", 400, "2"
+        );
+
+        ASSERT_EQ(searched.X.size(), cached.X.size());
+        EXPECT_GT(max(mag(cached.U)), 0.01);
+        EXPECT_EQ(max(mag(cached.X - searched.X)), 0);
+        EXPECT_EQ(max(mag(cached.U - searched.U)), 0);
+        EXPECT_EQ(max(mag(cached.R - searched.R)), 0);
+
+        // Every query searched without the cache; with it, a particle at
+        // the floor searches again only after moving h/2 relative to it
+        // (measured: 22 % and 18 % of the queries searched)
+        EXPECT_GT(searched.timing.wallQueries, 1000);
+        EXPECT_EQ(searched.timing.wallSearches, searched.timing.wallQueries);
+        EXPECT_EQ(cached.timing.wallQueries, searched.timing.wallQueries);
+        EXPECT_LT
+        (
+            cached.timing.wallSearches, 0.3*cached.timing.wallQueries
+        );
+        Info<< skin << " wall queries " << cached.timing.wallQueries
+            << ", searched " << cached.timing.wallSearches << endl;
+    }
+}
+
 // ************************************************************************* //
