@@ -36,7 +36,8 @@
 #         lifters, solid feed, water feed) and a purity bar chart beside
 #         the paper's values, in <dir>/plots/.  With -results <archive>,
 #         the cases missing in <dir> are taken from <archive>/<label>/
-#         (as written by -archive); purity.csv names where each row is from.
+#         (as written by -archive); purity.csv names where each row is from
+#         (run, or the archived case).  <dir> may itself be an archive.
 #
 #     drumPostProcess.py -archive <dir> <archive>
 #         the results of each case <dir>/<label> that ran (its joined
@@ -483,11 +484,13 @@ def readPaper(fileName):
 
 
 def studyCases(studyDir, resultsDir=None):
-    """label -> case folder: the cases run in studyDir, then those of the
-    archive resultsDir that studyDir does not have"""
+    """label -> case folder: the cases of studyDir (run there, or archived
+    there by -archive), then those of the archive resultsDir that studyDir
+    does not have"""
     cases = {}
     for d in glob.glob(os.path.join(studyDir, "*")):
-        if os.path.isdir(os.path.join(d, "system")):
+        if os.path.isdir(os.path.join(d, "system")) \
+           or os.path.isfile(os.path.join(d, LOGNAME + ".dat")):
             cases[os.path.basename(d)] = d
     if resultsDir:
         for d in glob.glob(os.path.join(resultsDir, "*")):
@@ -507,6 +510,8 @@ def archive(studyDir, archiveDir):
     usage above)"""
     import shutil
     for lab, d in sorted(studyCases(studyDir).items()):
+        if not os.path.isdir(os.path.join(d, "system")):
+            continue        # archived already
         out = os.path.join(archiveDir, lab)
         tEnd = None
         for which in (LOGNAME, "counts"):
@@ -569,7 +574,8 @@ def study(studyDir, paperFile, resultsDir=None):
                        + ["%.6g" % r.get(k, float("nan")) for k in keys]
                        + ["%g" % paper[lab] if lab in paper else "",
                           "%.0f" % r["wallTime"],
-                          "run" if os.path.dirname(cases[lab]) == studyDir
+                          "run" if os.path.isdir(
+                              os.path.join(cases[lab], "system"))
                           else cases[lab]])
     print("drumPostProcess: %s" % out)
     with open(out) as f:
