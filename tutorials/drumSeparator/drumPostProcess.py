@@ -613,11 +613,22 @@ def study(studyDir, paperFile, resultsDir=None):
     theirs = [paper.get(l, np.nan) for l in labels]
     a.bar(x - 0.2, ours, 0.4, label="dempsphFoam", color="tab:green")
     a.bar(x + 0.2, theirs, 0.4, label="paper", color="0.6")
+    # A missing bar says why: no PET in the SRZ yet, or no paper value
+    for xi, v, ref in zip(x, ours, theirs):
+        if np.isnan(v):
+            a.text(xi - 0.2, 2, "no PET\nin SRZ", ha="center", va="bottom",
+                   fontsize=6, rotation=90)
+        if np.isnan(ref):
+            a.text(xi + 0.2, 2, "no paper\nvalue", ha="center", va="bottom",
+                   fontsize=6, rotation=90)
+    times = sorted(set("%g" % results[l]["time"] for l in results))
+    a.set_title("PET purity in the SRZ at t = %s s (paper: 40 s)"
+                % ", ".join(times), fontsize=9)
     a.set_xticks(x)
     a.set_xticklabels(labels)
     a.set_ylabel("PET purity in the SRZ (%)")
-    a.set_ylim(0, 105)
-    a.legend(fontsize=8)
+    a.set_ylim(0, 120)
+    a.legend(fontsize=8, loc="upper center", ncol=2)
     a.grid(axis="y", alpha=0.3)
     save(plt, fig, os.path.join(pdir, "purity.png"))
     print("drumPostProcess: plots in %s" % pdir)
