@@ -613,11 +613,13 @@ def study(studyDir, paperFile, resultsDir=None):
     theirs = [paper.get(l, np.nan) for l in labels]
     a.bar(x - 0.2, ours, 0.4, label="dempsphFoam", color="tab:green")
     a.bar(x + 0.2, theirs, 0.4, label="paper", color="0.6")
-    # A missing bar says why: no PET in the SRZ yet, or no paper value
-    for xi, v, ref in zip(x, ours, theirs):
+    # A missing bar says why: no PET in the SRZ yet (or no result), or no
+    # paper value
+    for xi, lab, v, ref in zip(x, labels, ours, theirs):
         if np.isnan(v):
-            a.text(xi - 0.2, 2, "no PET\nin SRZ", ha="center", va="bottom",
-                   fontsize=6, rotation=90)
+            a.text(xi - 0.2, 2,
+                   "no PET\nin SRZ" if lab in results else "no\nresult",
+                   ha="center", va="bottom", fontsize=6, rotation=90)
         if np.isnan(ref):
             a.text(xi + 0.2, 2, "no paper\nvalue", ha="center", va="bottom",
                    fontsize=6, rotation=90)
