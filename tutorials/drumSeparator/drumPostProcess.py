@@ -483,14 +483,18 @@ def readPaper(fileName):
     return paper
 
 
+def isRunCase(d):
+    """A case folder that ran (not an archive of its results)"""
+    return os.path.isdir(os.path.join(d, "system"))
+
+
 def studyCases(studyDir, resultsDir=None):
     """label -> case folder: the cases of studyDir (run there, or archived
     there by -archive), then those of the archive resultsDir that studyDir
     does not have"""
     cases = {}
     for d in glob.glob(os.path.join(studyDir, "*")):
-        if os.path.isdir(os.path.join(d, "system")) \
-           or os.path.isfile(os.path.join(d, LOGNAME + ".dat")):
+        if isRunCase(d) or os.path.isfile(os.path.join(d, LOGNAME + ".dat")):
             cases[os.path.basename(d)] = d
     if resultsDir:
         for d in glob.glob(os.path.join(resultsDir, "*")):
@@ -510,7 +514,7 @@ def archive(studyDir, archiveDir):
     usage above)"""
     import shutil
     for lab, d in sorted(studyCases(studyDir).items()):
-        if not os.path.isdir(os.path.join(d, "system")):
+        if not isRunCase(d):
             continue        # archived already
         out = os.path.join(archiveDir, lab)
         tEnd = None
@@ -574,9 +578,7 @@ def study(studyDir, paperFile, resultsDir=None):
                        + ["%.6g" % r.get(k, float("nan")) for k in keys]
                        + ["%g" % paper[lab] if lab in paper else "",
                           "%.0f" % r["wallTime"],
-                          "run" if os.path.isdir(
-                              os.path.join(cases[lab], "system"))
-                          else cases[lab]])
+                          "run" if isRunCase(cases[lab]) else cases[lab]])
     print("drumPostProcess: %s" % out)
     with open(out) as f:
         for line in f:
