@@ -297,6 +297,10 @@ public:
     //- Most accumulators of a pair loop
     static constexpr label maxPairComponents = 12;
 
+    //- Most index ranges of one particle's cell stencil: (2 R/gs + 2)^2
+    //  rows with gs >= 0.1 R (neighbourSearch/cellFactor), so 484
+    static constexpr label maxCellRanges = 512;
+
     //- Wall triangles cached per particle (findWallContacts)
     static constexpr label wallCacheCapacity = 32;
 
@@ -697,10 +701,24 @@ private:
         static inline label threadIndex();
         static inline label threadCount();
 
-        //- Call f(begin, end) for each index range of grid cells that may
+        //- The index ranges [begin[r], end[r]) of grid cells that may
         //  hold a particle within R of p (binned positions are at most
         //  maxDisp_ from the current ones; R includes it), skipping the
-        //  rows of cells (j, k) before firstRow = j + ny k
+        //  rows of cells (j, k) before firstRow = j + ny k; returns their
+        //  number (at most maxCellRanges).  The pair loops run over them
+        //  in the sweep itself, not in a lambda: through a lambda's
+        //  references gcc must assume that the stores to the accumulators
+        //  change the operands, and it leaves the loop scalar for AVX2
+        inline label cellRanges
+        (
+            const point& p,
+            const scalar R,
+            const label firstRow,
+            label* __restrict__ begin,
+            label* __restrict__ end
+        ) const;
+
+        //- Call f(begin, end) for each range of cellRanges
         template<class RangeFunction>
         inline void forAllRanges
         (

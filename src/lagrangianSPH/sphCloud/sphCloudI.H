@@ -28,13 +28,13 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-template<class RangeFunction>
-inline void Foam::sphCloud::forAllRanges
+inline Foam::label Foam::sphCloud::cellRanges
 (
     const point& p,
     const scalar R,
-    RangeFunction&& f,
-    const label firstRow
+    const label firstRow,
+    label* __restrict__ begin,
+    label* __restrict__ end
 ) const
 {
     const labelVector& nc = grid_.nCells();
@@ -59,10 +59,20 @@ inline void Foam::sphCloud::forAllRanges
     const label j0 = cellOf(rel.y() - R, nc.y());
     const label j1 = cellOf(rel.y() + R, nc.y());
 
+    if ((j1 - j0 + 1)*(k1 - k0 + 1) > maxCellRanges)
+    {
+        FatalErrorInFunction
+            << "the stencil of radius " << R << " at " << p << " spans "
+            << (j1 - j0 + 1)*(k1 - k0 + 1) << " rows of cells of "
+            << gs << ", more than " << maxCellRanges
+            << abort(FatalError);
+    }
+
     // Rows (j, k) before firstRow = j + ny k are skipped
     const label kFirst = firstRow/nc.y();
     const label jFirst = firstRow - kFirst*nc.y();
 
+    label nr = 0;
     for (label k = max(k0, kFirst); k <= k1; ++k)
     {
         // Distance from p to the slab of cell layer k
@@ -90,8 +100,30 @@ inline void Foam::sphCloud::forAllRanges
             const label i1 = cellOf(rel.x() + rx, nc.x());
             const label row = nc.x()*(j + nc.y()*k);
 
-            f(cellStart[row + i0], cellStart[row + i1 + 1]);
+            begin[nr] = cellStart[row + i0];
+            end[nr] = cellStart[row + i1 + 1];
+            ++nr;
         }
+    }
+
+    return nr;
+}
+
+
+template<class RangeFunction>
+inline void Foam::sphCloud::forAllRanges
+(
+    const point& p,
+    const scalar R,
+    RangeFunction&& f,
+    const label firstRow
+) const
+{
+    label begin[maxCellRanges], end[maxCellRanges];
+    const label nr = cellRanges(p, R, firstRow, begin, end);
+    for (label r = 0; r < nr; ++r)
+    {
+        f(begin[r], end[r]);
     }
 }
 

@@ -30,12 +30,21 @@ Description
     The continuity/XSPH and force sweeps are symmetric: each pair is
     evaluated once, from the particle with the lower index, and both sides
     are updated (the per-pair terms are in sphPairTerms.H).  Particle i
-    visits the index ranges of its cell stencil (forAllRanges) from the
+    visits the index ranges of its cell stencil (cellRanges) from the
     row of its own cell on, clipped to the indices after i: storage is in
     cell order, so every range is unit-stride and its loop is an OpenMP
-    simd loop (AVX-512 with -march=native), branch-free (pairs beyond the
-    support contribute exact zeros), with a reduction for the i side and
-    unit-stride read-modify-writes for the partners.  Each thread adds
+    simd loop (AVX2 or AVX-512 with -march=native), branch-free (pairs
+    beyond the support contribute exact zeros), with a reduction for the
+    i side and unit-stride read-modify-writes for the partners.
+
+    The loops are written in the sweep itself, over the ranges that
+    cellRanges lists, not in a lambda called per range: there every
+    operand is read through the lambda's references, which the stores to
+    the accumulators might change, and gcc 12 vectorised the loops only
+    with AVX-512's masked loads.  With AVX2 (AMD Zen 3) they ran scalar;
+    written so, and with -fno-trapping-math (Make/options), they run in
+    4 lanes there: on the dam-break bench 2.2 times the particle-steps
+    per second (1 and 2 threads, with and without delta-SPH).  Each thread adds
     into its own window of accumulators (its particles and the partners
     they reach, setupPairWindows); the windows are summed in thread order.
     So a run is deterministic for a given thread count, and runs on
@@ -164,6 +173,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     for (label t = threadIndex(); t < nT; t += threadCount())
     {
         const label off = pairBegin_[t];
+        label rBegin[maxCellRanges], rEnd[maxCellRanges];
         scalar* __restrict__ aR = pairWindow(t, 0);
         scalar* __restrict__ aVx = pairWindow(t, 1);
         scalar* __restrict__ aVy = pairWindow(t, 2);
@@ -199,110 +209,110 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             scalar sumW = 0, cx = 0, cy = 0, cz = 0;
 
             // Each pair once: the partners after i in storage order
-            forAllRanges
-            (
-                point(xi, yi, zi),
-                R,
-                [&](const label b0, const label e)
+            const label nr =
+                cellRanges
+                (
+                    point(xi, yi, zi), R, firstPartnerRow(i), rBegin, rEnd
+                );
+            for (label r = 0; r < nr; ++r)
+            {
+                const label b = max(rBegin[r], i + 1);
+                const label e = rEnd[r];
+                if (b >= e)
                 {
-                    const label b = max(b0, i + 1);
-                    if (b >= e)
+                    continue;
+                }
+
+                scalar lR = 0, lD = 0, lS = 0, lVx = 0, lVy = 0, lVz = 0;
+                scalar lW = 0, lCx = 0, lCy = 0, lCz = 0;
+
+                #pragma omp simd \
+                    reduction(+:lR, lD, lS, lVx, lVy, lVz, lW, lCx, lCy, lCz)
+                for (label j = b; j < e; ++j)
+                {
+                    const scalar dx = xi - x[j];
+                    const scalar dy = yi - y[j];
+                    const scalar dz = zi - z[j];
+                    const scalar r2 = dx*dx + dy*dy + dz*dz;
+
+                    scalar w, f;
+                    kernel.evaluate(r2, w, f);
+
+                    const scalar mj = m[j];
+                    const scalar uxab = uxi - ux[j];
+                    const scalar uyab = uyi - uy[j];
+                    const scalar uzab = uzi - uz[j];
+
+                    const scalar cr =
+                        continuity
+                        (
+                            f,
+                            (cvxi - cvx[j])*dx + (cvyi - cvy[j])*dy
+                          + (cvzi - cvz[j])*dz
+                        );
+                    lR += mj*invEps[j]*cr;
+                    aR[j - off] += mi*invEpsi*cr;
+
+                    const scalar xc = xsph(w, rhoi, rho[j]);
+                    lS += mj*xc;
+                    aS[j - off] += mi*xc;
+                    lVx -= mj*xc*uxab;
+                    lVy -= mj*xc*uyab;
+                    lVz -= mj*xc*uzab;
+                    aVx[j - off] += mi*xc*uxab;
+                    aVy[j - off] += mi*xc*uyab;
+                    aVz[j - off] += mi*xc*uzab;
+
+                    if (DensityDiffusion)
                     {
-                        return;
+                        // Departure from the linear field: the
+                        // hydrostatic one (molteniColagrossi), or
+                        // the mean of the two renormalised
+                        // gradients (deltaSPH, Antuono et al. 2010:
+                        // psi_ab = 2 (rho_b - rho_a) r_ba/r^2
+                        // - (<grad rho>_a + <grad rho>_b))
+                        const scalar dRho =
+                            RenormalisedGradient
+                          ? rhoIi - rhoI[j]
+                          - 0.5
+                           *(
+                                (gxi + gx[j])*dx
+                              + (gyi + gy[j])*dy
+                              + (gzi + gz[j])*dz
+                            )
+                          : rhoIi - rhoI[j]
+                          - (hx*dx + hy*dy + hz*dz);
+                        const scalar dc = dRho*diffusion(f, r2, eta2);
+                        lD += mj*invRho[j]*dc;
+                        aD[j - off] -= vi*dc;
                     }
 
-                    scalar lR = 0, lD = 0, lS = 0, lVx = 0, lVy = 0, lVz = 0;
-                    scalar lW = 0, lCx = 0, lCy = 0, lCz = 0;
-
-                    #pragma omp simd \
-                        reduction(+:lR, lD, lS, lVx, lVy, lVz, lW, lCx, lCy, lCz)
-                    for (label j = b; j < e; ++j)
+                    if (Relaxation)
                     {
-                        const scalar dx = xi - x[j];
-                        const scalar dy = yi - y[j];
-                        const scalar dz = zi - z[j];
-                        const scalar r2 = dx*dx + dy*dy + dz*dz;
-
-                        scalar w, f;
-                        kernel.evaluate(r2, w, f);
-
-                        const scalar mj = m[j];
-                        const scalar uxab = uxi - ux[j];
-                        const scalar uyab = uyi - uy[j];
-                        const scalar uzab = uzi - uz[j];
-
-                        const scalar cr =
-                            continuity
-                            (
-                                f,
-                                (cvxi - cvx[j])*dx + (cvyi - cvy[j])*dy
-                              + (cvzi - cvz[j])*dz
-                            );
-                        lR += mj*invEps[j]*cr;
-                        aR[j - off] += mi*invEpsi*cr;
-
-                        const scalar xc = xsph(w, rhoi, rho[j]);
-                        lS += mj*xc;
-                        aS[j - off] += mi*xc;
-                        lVx -= mj*xc*uxab;
-                        lVy -= mj*xc*uyab;
-                        lVz -= mj*xc*uzab;
-                        aVx[j - off] += mi*xc*uxab;
-                        aVy[j - off] += mi*xc*uyab;
-                        aVz[j - off] += mi*xc*uzab;
-
-                        if (DensityDiffusion)
-                        {
-                            // Departure from the linear field: the
-                            // hydrostatic one (molteniColagrossi), or
-                            // the mean of the two renormalised
-                            // gradients (deltaSPH, Antuono et al. 2010:
-                            // psi_ab = 2 (rho_b - rho_a) r_ba/r^2
-                            // - (<grad rho>_a + <grad rho>_b))
-                            const scalar dRho =
-                                RenormalisedGradient
-                              ? rhoIi - rhoI[j]
-                              - 0.5
-                               *(
-                                    (gxi + gx[j])*dx
-                                  + (gyi + gy[j])*dy
-                                  + (gzi + gz[j])*dz
-                                )
-                              : rhoIi - rhoI[j]
-                              - (hx*dx + hy*dy + hz*dz);
-                            const scalar dc = dRho*diffusion(f, r2, eta2);
-                            lD += mj*invRho[j]*dc;
-                            aD[j - off] -= vi*dc;
-                        }
-
-                        if (Relaxation)
-                        {
-                            // Summation density and the centroid of the
-                            // kernel's mass (r_a - r_b = (dx dy dz))
-                            lW += mj*w;
-                            aW[j - off] += mi*w;
-                            lCx -= mj*w*dx;
-                            lCy -= mj*w*dy;
-                            lCz -= mj*w*dz;
-                            aCx[j - off] += mi*w*dx;
-                            aCy[j - off] += mi*w*dy;
-                            aCz[j - off] += mi*w*dz;
-                        }
+                        // Summation density and the centroid of the
+                        // kernel's mass (r_a - r_b = (dx dy dz))
+                        lW += mj*w;
+                        aW[j - off] += mi*w;
+                        lCx -= mj*w*dx;
+                        lCy -= mj*w*dy;
+                        lCz -= mj*w*dz;
+                        aCx[j - off] += mi*w*dx;
+                        aCy[j - off] += mi*w*dy;
+                        aCz[j - off] += mi*w*dz;
                     }
+                }
 
-                    sumR += lR;
-                    sumD += lD;
-                    sumS += lS;
-                    vx += lVx;
-                    vy += lVy;
-                    vz += lVz;
-                    sumW += lW;
-                    cx += lCx;
-                    cy += lCy;
-                    cz += lCz;
-                },
-                firstPartnerRow(i)
-            );
+                sumR += lR;
+                sumD += lD;
+                sumS += lS;
+                vx += lVx;
+                vy += lVy;
+                vz += lVz;
+                sumW += lW;
+                cx += lCx;
+                cy += lCy;
+                cz += lCz;
+            }
 
             aR[i - off] += sumR;
             aVx[i - off] += vx;
@@ -471,6 +481,7 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     for (label t = threadIndex(); t < nT; t += threadCount())
     {
         const label off = pairBegin_[t];
+        label rBegin[maxCellRanges], rEnd[maxCellRanges];
         scalar* __restrict__ aX = pairWindow(t, 0);
         scalar* __restrict__ aY = pairWindow(t, 1);
         scalar* __restrict__ aZ = pairWindow(t, 2);
@@ -504,110 +515,110 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
             scalar Mxx = 0, Mxy = 0, Mxz = 0, Myy = 0, Myz = 0, Mzz = 0;
 
             // Each pair once: the partners after i in storage order
-            forAllRanges
-            (
-                point(xi, yi, zi),
-                R,
-                [&](const label b0, const label e)
+            const label nr =
+                cellRanges
+                (
+                    point(xi, yi, zi), R, firstPartnerRow(i), rBegin, rEnd
+                );
+            for (label r = 0; r < nr; ++r)
+            {
+                const label b = max(rBegin[r], i + 1);
+                const label e = rEnd[r];
+                if (b >= e)
                 {
-                    const label b = max(b0, i + 1);
-                    if (b >= e)
+                    continue;
+                }
+
+                scalar lAx = 0, lAy = 0, lAz = 0;
+                scalar lGx = 0, lGy = 0, lGz = 0;
+                scalar lMxx = 0, lMxy = 0, lMxz = 0;
+                scalar lMyy = 0, lMyz = 0, lMzz = 0;
+
+                #pragma omp simd reduction(+:lAx, lAy, lAz, lGx, lGy, \
+                    lGz, lMxx, lMxy, lMxz, lMyy, lMyz, lMzz)
+                for (label j = b; j < e; ++j)
+                {
+                    const scalar dx = xi - x[j];
+                    const scalar dy = yi - y[j];
+                    const scalar dz = zi - z[j];
+                    const scalar r2 = dx*dx + dy*dy + dz*dz;
+
+                    scalar w, f;
+                    kernel.evaluate(r2, w, f);
+
+                    const scalar pc =
+                        pressure(f, Pi, invEpsi, P[j], invEps[j]);
+                    const scalar vc =
+                        viscous(f, r2, nu, invRhoi, invRho[j], eta2);
+
+                    const scalar gx = pc*dx + vc*(uxi - ux[j]);
+                    const scalar gy = pc*dy + vc*(uyi - uy[j]);
+                    const scalar gz = pc*dz + vc*(uzi - uz[j]);
+
+                    const scalar mj = m[j];
+                    lAx += mj*gx;
+                    lAy += mj*gy;
+                    lAz += mj*gz;
+                    aX[j - off] -= mi*gx;
+                    aY[j - off] -= mi*gy;
+                    aZ[j - off] -= mi*gz;
+
+                    if (RenormalisedGradient)
                     {
-                        return;
-                    }
+                        // Both sides get the same pair sums, each
+                        // times the other's volume
+                        const scalar vj = mj*invRho[j];
+                        const scalar dr = (rhoI[j] - rhoIi)*f;
+                        const scalar qx = dr*dx;
+                        const scalar qy = dr*dy;
+                        const scalar qz = dr*dz;
+                        lGx += vj*qx;
+                        lGy += vj*qy;
+                        lGz += vj*qz;
+                        aGx[j - off] += vi*qx;
+                        aGy[j - off] += vi*qy;
+                        aGz[j - off] += vi*qz;
 
-                    scalar lAx = 0, lAy = 0, lAz = 0;
-                    scalar lGx = 0, lGy = 0, lGz = 0;
-                    scalar lMxx = 0, lMxy = 0, lMxz = 0;
-                    scalar lMyy = 0, lMyz = 0, lMzz = 0;
-
-                    #pragma omp simd reduction(+:lAx, lAy, lAz, lGx, lGy, \
-                        lGz, lMxx, lMxy, lMxz, lMyy, lMyz, lMzz)
-                    for (label j = b; j < e; ++j)
-                    {
-                        const scalar dx = xi - x[j];
-                        const scalar dy = yi - y[j];
-                        const scalar dz = zi - z[j];
-                        const scalar r2 = dx*dx + dy*dy + dz*dz;
-
-                        scalar w, f;
-                        kernel.evaluate(r2, w, f);
-
-                        const scalar pc =
-                            pressure(f, Pi, invEpsi, P[j], invEps[j]);
-                        const scalar vc =
-                            viscous(f, r2, nu, invRhoi, invRho[j], eta2);
-
-                        const scalar gx = pc*dx + vc*(uxi - ux[j]);
-                        const scalar gy = pc*dy + vc*(uyi - uy[j]);
-                        const scalar gz = pc*dz + vc*(uzi - uz[j]);
-
-                        const scalar mj = m[j];
-                        lAx += mj*gx;
-                        lAy += mj*gy;
-                        lAz += mj*gz;
-                        aX[j - off] -= mi*gx;
-                        aY[j - off] -= mi*gy;
-                        aZ[j - off] -= mi*gz;
-
-                        if (RenormalisedGradient)
+                        if (SumMoments)
                         {
-                            // Both sides get the same pair sums, each
-                            // times the other's volume
-                            const scalar vj = mj*invRho[j];
-                            const scalar dr = (rhoI[j] - rhoIi)*f;
-                            const scalar qx = dr*dx;
-                            const scalar qy = dr*dy;
-                            const scalar qz = dr*dz;
-                            lGx += vj*qx;
-                            lGy += vj*qy;
-                            lGz += vj*qz;
-                            aGx[j - off] += vi*qx;
-                            aGy[j - off] += vi*qy;
-                            aGz[j - off] += vi*qz;
-
-                            if (SumMoments)
-                            {
-                                const scalar mx = -f*dx;
-                                const scalar my = -f*dy;
-                                const scalar mz = -f*dz;
-                                const scalar mxx = mx*dx;
-                                const scalar mxy = mx*dy;
-                                const scalar mxz = mx*dz;
-                                const scalar myy = my*dy;
-                                const scalar myz = my*dz;
-                                const scalar mzz = mz*dz;
-                                lMxx += vj*mxx;
-                                lMxy += vj*mxy;
-                                lMxz += vj*mxz;
-                                lMyy += vj*myy;
-                                lMyz += vj*myz;
-                                lMzz += vj*mzz;
-                                aMxx[j - off] += vi*mxx;
-                                aMxy[j - off] += vi*mxy;
-                                aMxz[j - off] += vi*mxz;
-                                aMyy[j - off] += vi*myy;
-                                aMyz[j - off] += vi*myz;
-                                aMzz[j - off] += vi*mzz;
-                            }
+                            const scalar mx = -f*dx;
+                            const scalar my = -f*dy;
+                            const scalar mz = -f*dz;
+                            const scalar mxx = mx*dx;
+                            const scalar mxy = mx*dy;
+                            const scalar mxz = mx*dz;
+                            const scalar myy = my*dy;
+                            const scalar myz = my*dz;
+                            const scalar mzz = mz*dz;
+                            lMxx += vj*mxx;
+                            lMxy += vj*mxy;
+                            lMxz += vj*mxz;
+                            lMyy += vj*myy;
+                            lMyz += vj*myz;
+                            lMzz += vj*mzz;
+                            aMxx[j - off] += vi*mxx;
+                            aMxy[j - off] += vi*mxy;
+                            aMxz[j - off] += vi*mxz;
+                            aMyy[j - off] += vi*myy;
+                            aMyz[j - off] += vi*myz;
+                            aMzz[j - off] += vi*mzz;
                         }
                     }
+                }
 
-                    ax += lAx;
-                    ay += lAy;
-                    az += lAz;
-                    Gx += lGx;
-                    Gy += lGy;
-                    Gz += lGz;
-                    Mxx += lMxx;
-                    Mxy += lMxy;
-                    Mxz += lMxz;
-                    Myy += lMyy;
-                    Myz += lMyz;
-                    Mzz += lMzz;
-                },
-                firstPartnerRow(i)
-            );
+                ax += lAx;
+                ay += lAy;
+                az += lAz;
+                Gx += lGx;
+                Gy += lGy;
+                Gz += lGz;
+                Mxx += lMxx;
+                Mxy += lMxy;
+                Mxz += lMxz;
+                Myy += lMyy;
+                Myz += lMyz;
+                Mzz += lMzz;
+            }
 
             aX[i - off] += ax;
             aY[i - off] += ay;
@@ -701,43 +712,33 @@ void Foam::sphCloud::shepardSweep(const Kernel& kernel)
         const scalar yi = y[i];
         const scalar zi = z[i];
 
-        scalar sM[simdWidth] = {};
-        scalar sV[simdWidth] = {};
-
-        forAllRanges
-        (
-            point(xi, yi, zi),
-            R,
-            [&](const label b, const label e)
-            {
-                scalar lM = 0, lV = 0;
-
-                #pragma omp simd reduction(+:lM, lV)
-                for (label j = b; j < e; ++j)
-                {
-                        const scalar dx = xi - x[j];
-                        const scalar dy = yi - y[j];
-                        const scalar dz = zi - z[j];
-                        const scalar r2 = dx*dx + dy*dy + dz*dz;
-
-                        scalar w, f;
-                        kernel.evaluate(r2, w, f);
-
-                        // sum m W and sum V W, the self pair included
-                        lM += m[j]*w;
-                        lV += m[j]*invRho[j]*w;
-                }
-
-                sM[0] += lM;
-                sV[0] += lV;
-            }
-        );
-
         scalar sumM = 0, sumV = 0;
-        for (label l = 0; l < simdWidth; ++l)
+
+        label rBegin[maxCellRanges], rEnd[maxCellRanges];
+        const label nr = cellRanges(point(xi, yi, zi), R, 0, rBegin, rEnd);
+        for (label r = 0; r < nr; ++r)
         {
-            sumM += sM[l];
-            sumV += sV[l];
+            const label e = rEnd[r];
+            scalar lM = 0, lV = 0;
+
+            #pragma omp simd reduction(+:lM, lV)
+            for (label j = rBegin[r]; j < e; ++j)
+            {
+                const scalar dx = xi - x[j];
+                const scalar dy = yi - y[j];
+                const scalar dz = zi - z[j];
+                const scalar r2 = dx*dx + dy*dy + dz*dz;
+
+                scalar w, f;
+                kernel.evaluate(r2, w, f);
+
+                // sum m W and sum V W, the self pair included
+                lM += m[j]*w;
+                lV += m[j]*invRho[j]*w;
+            }
+
+            sumM += lM;
+            sumV += lV;
         }
 
         // Written to drhodt_ as scratch; copied to rho_ by the caller
