@@ -718,6 +718,18 @@ private:
             label* __restrict__ end
         ) const;
 
+        //- The ranges of cellRanges from the row of particle i's cell
+        //  on, clipped to the indices after i, the empty ones left out:
+        //  the partners of i in a loop that takes each pair once
+        inline label partnerRanges
+        (
+            const label i,
+            const point& p,
+            const scalar R,
+            label* __restrict__ begin,
+            label* __restrict__ end
+        ) const;
+
         //- Call f(begin, end) for each range of cellRanges
         template<class RangeFunction>
         inline void forAllRanges

@@ -110,6 +110,33 @@ inline Foam::label Foam::sphCloud::cellRanges
 }
 
 
+inline Foam::label Foam::sphCloud::partnerRanges
+(
+    const label i,
+    const point& p,
+    const scalar R,
+    label* __restrict__ begin,
+    label* __restrict__ end
+) const
+{
+    const label nr = cellRanges(p, R, firstPartnerRow(i), begin, end);
+
+    label kept = 0;
+    for (label r = 0; r < nr; ++r)
+    {
+        const label b = max(begin[r], i + 1);
+        if (b < end[r])
+        {
+            begin[kept] = b;
+            end[kept] = end[r];
+            ++kept;
+        }
+    }
+
+    return kept;
+}
+
+
 template<class RangeFunction>
 inline void Foam::sphCloud::forAllRanges
 (

@@ -210,18 +210,11 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 
             // Each pair once: the partners after i in storage order
             const label nr =
-                cellRanges
-                (
-                    point(xi, yi, zi), R, firstPartnerRow(i), rBegin, rEnd
-                );
+                partnerRanges(i, point(xi, yi, zi), R, rBegin, rEnd);
             for (label r = 0; r < nr; ++r)
             {
-                const label b = max(rBegin[r], i + 1);
+                const label b = rBegin[r];
                 const label e = rEnd[r];
-                if (b >= e)
-                {
-                    continue;
-                }
 
                 scalar lR = 0, lD = 0, lS = 0, lVx = 0, lVy = 0, lVz = 0;
                 scalar lW = 0, lCx = 0, lCy = 0, lCz = 0;
@@ -516,18 +509,11 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
 
             // Each pair once: the partners after i in storage order
             const label nr =
-                cellRanges
-                (
-                    point(xi, yi, zi), R, firstPartnerRow(i), rBegin, rEnd
-                );
+                partnerRanges(i, point(xi, yi, zi), R, rBegin, rEnd);
             for (label r = 0; r < nr; ++r)
             {
-                const label b = max(rBegin[r], i + 1);
+                const label b = rBegin[r];
                 const label e = rEnd[r];
-                if (b >= e)
-                {
-                    continue;
-                }
 
                 scalar lAx = 0, lAy = 0, lAz = 0;
                 scalar lGx = 0, lGy = 0, lGz = 0;
