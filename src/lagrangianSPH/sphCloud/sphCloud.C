@@ -259,7 +259,7 @@ void Foam::sphCloud::readParameters()
     }
 
     // Neighbour search
-    scalar cellFactor = 0.5;
+    scalar cellFactor = 1;
     {
         const dictionary nsDict(dict.subOrEmptyDict("neighbourSearch"));
         checkKeywords
@@ -272,7 +272,7 @@ void Foam::sphCloud::readParameters()
         wallSkin_ = h_*nsDict.lookupOrDefault<scalar>("wallSkin", 2);
         wallCacheSkin_ =
             h_*nsDict.lookupOrDefault<scalar>("wallCacheSkin", 0.5);
-        cellFactor = nsDict.lookupOrDefault<scalar>("cellFactor", 0.5);
+        cellFactor = nsDict.lookupOrDefault<scalar>("cellFactor", 1);
         if (!(skin_ >= 0) || !(wallSkin_ >= 0) || !(wallCacheSkin_ >= 0))
         {
             FatalIOErrorInFunction(dict)
@@ -689,6 +689,74 @@ void Foam::sphCloud::resizePairData(const label n)
 }
 
 
+void Foam::sphCloud::sortCellsByX(const label n)
+{
+    const labelList& pointCell = grid_.pointCell();
+
+    label k0 = 0;
+    while (k0 < n)
+    {
+        const label c = pointCell[order_[k0]];
+        label k1 = k0 + 1;
+        while (k1 < n && pointCell[order_[k1]] == c)
+        {
+            ++k1;
+        }
+        std::sort
+        (
+            order_.begin() + k0,
+            order_.begin() + k1,
+            [this](const label a, const label b)
+            {
+                const scalar xa = positions_[a].x();
+                const scalar xb = positions_[b].x();
+                return xa < xb || (xa == xb && a < b);
+            }
+        );
+        k0 = k1;
+    }
+}
+
+
+void Foam::sphCloud::permuteAll(const label n)
+{
+    permute(ids_, n);
+    permute(positions_, n);
+    permute(U_, n);
+    permute(rho_, n);
+    permute(p_, n);
+    permute(mass_, n);
+    permute(eps_, n);
+    permute(fInt_, n);
+    if (gradEps_.size())
+    {
+        permute(gradEps_, n);
+    }
+    permute(dUdt_, n);
+    permute(drhodt_, n);
+    permute(dxsph_, n);
+    permute(dxsphNew_, n);
+    permute(wallClear_, n);
+    if (wallCacheState_.size())
+    {
+        const label nW = walls_.size();
+        permute(wallCacheState_, n);
+        permute(wallCacheEnd_, n, nW);
+        permute(wallCacheFaces_, n, wallCacheCapacity);
+        permute(wallCacheRef_, n, nW);
+    }
+    if (gradRho_.size())
+    {
+        permute(gradRho_, n);
+    }
+    if (invMoments_.size())
+    {
+        permute(invMoments_, n);
+    }
+
+}
+
+
 void Foam::sphCloud::rebuild(const bool removeOutside)
 {
     const label n0 = size();
@@ -748,39 +816,8 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
         n = n0;
     }
 
-    permute(ids_, n);
-    permute(positions_, n);
-    permute(U_, n);
-    permute(rho_, n);
-    permute(p_, n);
-    permute(mass_, n);
-    permute(eps_, n);
-    permute(fInt_, n);
-    if (gradEps_.size())
-    {
-        permute(gradEps_, n);
-    }
-    permute(dUdt_, n);
-    permute(drhodt_, n);
-    permute(dxsph_, n);
-    permute(dxsphNew_, n);
-    permute(wallClear_, n);
-    if (wallCacheState_.size())
-    {
-        const label nW = walls_.size();
-        permute(wallCacheState_, n);
-        permute(wallCacheEnd_, n, nW);
-        permute(wallCacheFaces_, n, wallCacheCapacity);
-        permute(wallCacheRef_, n, nW);
-    }
-    if (gradRho_.size())
-    {
-        permute(gradRho_, n);
-    }
-    if (invMoments_.size())
-    {
-        permute(invMoments_, n);
-    }
+    sortCellsByX(n);
+    permuteAll(n);
 
     if (n < n0)
     {
@@ -790,8 +827,36 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     }
 
     // Storage is now in cell order: the grid of the reordered points has
-    // sortedIndices() = identity, every row of cells is an index range
+    // sortedIndices() = identity, every row of cells is an index range.
+    // A removal can move the lower corner of the points, and with it the
+    // cells (or grow them, see cellLinkedList::build): then bin once more
+    // (the same points give the same grid)
     grid_.build(positions_);
+    {
+        const labelList& sorted2 = grid_.sortedIndices();
+        bool identity = true;
+        for (label k = 0; k < n && identity; ++k)
+        {
+            identity = sorted2[k] == k;
+        }
+        if (!identity)
+        {
+            order_.setSize(n);
+            for (label k = 0; k < n; ++k)
+            {
+                order_[k] = sorted2[k];
+            }
+            sortCellsByX(n);
+            permuteAll(n);
+            grid_.build(positions_);
+            ++timings_.nRegrids;
+        }
+    }
+    binnedX_.setSize(n);
+    for (label k = 0; k < n; ++k)
+    {
+        binnedX_[k] = positions_[k].x();
+    }
 
     if (n)
     {

@@ -192,7 +192,11 @@ Usage
     timeStep        { CFL 0.2; viscous 0.125; force 0.25; wall 0.5; } // optional
     neighbourSearch                 // optional (skins in h)
     {
-        skin 0.2; cellFactor 0.5;
+        skin 0.2;
+        cellFactor 1;               // cells of cellFactor (support +
+                                    // skin); the stencil's rows are cut
+                                    // to the sphere's chord, so long
+                                    // rows cost least
         wallSkin 2;                 // extra range of the wall queries
         wallCacheSkin 0.5;          // movement allowed to a particle's
                                     // cached wall triangles (0: none)
@@ -251,6 +255,7 @@ SourceFiles
 #define sphCloud_H
 
 #include "regIOobject.H"
+#include <algorithm>
 #include "Time.H"
 #include "IOdictionary.H"
 #include "pointField.H"
@@ -323,6 +328,7 @@ public:
         label nSteps = 0;           //- steps advanced
         scalar particleSteps = 0;   //- sum over steps of the particle count
         label nRebuilds = 0;        //- neighbour-search rebuilds
+        label nRegrids = 0;         //- of which binned twice (removals)
         scalar cpu = 0;             //- process CPU seconds of evolve()
         scalar cpuForces = 0;       //- process CPU seconds of pair loops
         scalar wallQueries = 0;     //- particles' wall-contact queries
@@ -591,6 +597,11 @@ private:
             //- Lower corner of grid_
             point gridOrigin_;
 
+            //- x of each particle when it was binned: storage is in cell
+            //  order and by x within a cell, so every row of cells is
+            //  sorted by it and cellRanges trims a row to its chord
+            scalarField binnedX_;
+
             //- Bound on the displacement of any particle since the grid
             //  was built
             scalar maxDisp_;
@@ -667,6 +678,13 @@ private:
         //- Bin the particles, drop those outside the domain (if asked),
         //  reorder storage into cell order and rebuild the grid
         void rebuild(const bool removeOutside);
+
+        //- Sort order_[0..n), in cell order of grid_, by x within each
+        //  cell (then by index: a deterministic order)
+        void sortCellsByX(const label n);
+
+        //- Permute every per-particle field by order_[0..n)
+        void permuteAll(const label n);
 
         //- Acceleration of the last force sweep (before the kick that
         //  stores it in dUdt_)

@@ -43,6 +43,10 @@ inline Foam::label Foam::sphCloud::cellRanges
     const scalar invGs = 1/gs;
     const scalar R2 = R*R;
 
+    // Rows sorted by the binned x (rebuild)
+    const bool trim = binnedX_.size() == size() && grid_.nPoints() == size();
+    const scalar* __restrict__ bx = binnedX_.cdata();
+
     // Cell of a coordinate relative to the origin, clamped to the grid
     // (a NaN, from a particle gone bad, maps to cell 0: the sweep stays
     // in bounds and the state check names the particle)
@@ -100,9 +104,21 @@ inline Foam::label Foam::sphCloud::cellRanges
             const label i1 = cellOf(rel.x() + rx, nc.x());
             const label row = nc.x()*(j + nc.y()*k);
 
-            begin[nr] = cellStart[row + i0];
-            end[nr] = cellStart[row + i1 + 1];
-            ++nr;
+            label b = cellStart[row + i0];
+            label e = cellStart[row + i1 + 1];
+            if (trim)
+            {
+                // and of those only the particles within the chord: a
+                // partner within R of p was binned within rx of p.x()
+                b = std::lower_bound(bx + b, bx + e, p.x() - rx) - bx;
+                e = std::upper_bound(bx + b, bx + e, p.x() + rx) - bx;
+            }
+            if (b < e)
+            {
+                begin[nr] = b;
+                end[nr] = e;
+                ++nr;
+            }
         }
     }
 

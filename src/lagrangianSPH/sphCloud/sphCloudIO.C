@@ -274,7 +274,8 @@ void Foam::sphCloud::reportTimings(Ostream& os) const
 
     os  << "fluid timing: " << t.nSteps << " steps, "
         << t.particleSteps/max(t.total() - t.output, SMALL)
-        << " particle-steps/s (evolve), " << t.nRebuilds << " rebuilds"
+        << " particle-steps/s (evolve), " << t.nRebuilds << " rebuilds ("
+        << t.nRegrids << " binned twice after a removal)"
         << nl
         << "    CPU: evolve " << t.cpu << " s, "
         << t.particleSteps/max(t.cpu, SMALL)

@@ -306,4 +306,47 @@ TEST(sphCloud, stencilMatchesBruteForce)
 }
 
 
+TEST(sphCloud, stencilMatchesBruteForceAfterRemovals)
+{
+    // No floor below a domain that ends at the block's lowest layer: the
+    // removals move the lower corner of the particles, and with it the
+    // cells of the next grid, which storage must follow
+    const fileName dir
+    (
+        sphTest::makeCase
+        (
+            sphTest::fluidDict
+            (
+                "cubicSpline",
+                "domain { min (-1 -1 -0.001); max (1 1 1); }",
+                "min (0 0 0); max (0.08 0.06 0.05);"
+            ),
+            vector(0, 0, -9.81),
+            1e-3
+        )
+    );
+    autoPtr<Time> runTime(sphTest::makeTime(dir));
+    autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
+    sphCloud fluid(*runTime, *walls);
+    const label n0 = fluid.size();
+
+    const scalar r = fluid.kernel().support();
+    for (label step = 0; step < 60; ++step)
+    {
+        sphTest::step(*runTime, *walls, fluid);
+
+        const pointField& x = fluid.positions();
+        label brute = 0;
+        forAll(x, i)
+        {
+            brute += bruteNeighbours(x, x[i], r, i).size();
+        }
+        EXPECT_NEAR(fluid.meanNeighbours(), scalar(brute)/x.size(), 1e-12)
+            << "step " << step << ", " << fluid.nRemoved() << " removed";
+    }
+    EXPECT_GT(fluid.nRemoved(), 0);
+    EXPECT_LT(fluid.size(), n0);
+}
+
+
 // ************************************************************************* //
