@@ -44,7 +44,16 @@ Description
     with AVX-512's masked loads.  With AVX2 (AMD Zen 3) they ran scalar;
     written so, and with -fno-trapping-math (Make/options), they run in
     4 lanes there: on the dam-break bench 2.2 times the particle-steps
-    per second (1 and 2 threads, with and without delta-SPH).  Each thread adds
+    per second (1 and 2 threads, with and without delta-SPH).
+
+    Storage is also sorted by x within each cell (rebuild), so a row of
+    cells is sorted by the binned x, and cellRanges cuts each row to the
+    chord of the stencil's sphere.  The cells can then be as large as the
+    stencil's radius (cellFactor 1, the default): 8 rows holding 3.0
+    times the sphere's volume, against 21 rows holding 2.5 times it with
+    cells of half the radius (and no cut: 8 rows, 4.9 times).  The longer
+    rows cost less than the extra candidates: on the bench (AVX2) 1.20-1.33
+    times the particle-steps per second of cells of half the radius.  Each thread adds
     into its own window of accumulators (its particles and the partners
     they reach, setupPairWindows); the windows are summed in thread order.
     So a run is deterministic for a given thread count, and runs on
