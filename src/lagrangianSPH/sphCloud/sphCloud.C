@@ -753,7 +753,6 @@ void Foam::sphCloud::permuteAll(const label n)
     {
         permute(invMoments_, n);
     }
-
 }
 
 
@@ -841,7 +840,6 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
         }
         if (!identity)
         {
-            order_.setSize(n);
             for (label k = 0; k < n; ++k)
             {
                 order_[k] = sorted2[k];
