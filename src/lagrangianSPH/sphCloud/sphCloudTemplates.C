@@ -60,7 +60,8 @@ Description
     different thread counts differ at round-off only (the contributions
     of pairs across two threads' particles are added in another order).
 
-    Measured and dropped (25k dam break, 1 thread, CPU time, A/B):
+    Measured and dropped (25k dam break, 1 thread, CPU time, A/B; with
+    the loops still in a lambda, on an AVX-512 machine):
     - rounding each range up to whole 8-lane vectors with masked lanes
       (instead of gcc's 4-lane/scalar remainder): 0.53 -> 0.33 M
       particle-steps per CPU-second, slower;
