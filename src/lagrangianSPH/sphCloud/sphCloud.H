@@ -303,7 +303,8 @@ public:
     static constexpr label maxPairComponents = 12;
 
     //- Most index ranges of one particle's cell stencil: (2 R/gs + 2)^2
-    //  rows with gs >= 0.1 R (neighbourSearch/cellFactor), so 484
+    //  rows with gs >= 0.1 R (neighbourSearch/cellFactor), so 484 while
+    //  maxDisp_ stays below the skin (beyond: one range of all storage)
     static constexpr label maxCellRanges = 512;
 
     //- Wall triangles cached per particle (findWallContacts)

@@ -65,11 +65,11 @@ inline Foam::label Foam::sphCloud::cellRanges
 
     if ((j1 - j0 + 1)*(k1 - k0 + 1) > maxCellRanges)
     {
-        FatalErrorInFunction
-            << "the stencil of radius " << R << " at " << p << " spans "
-            << (j1 - j0 + 1)*(k1 - k0 + 1) << " rows of cells of "
-            << gs << ", more than " << maxCellRanges
-            << abort(FatalError);
+        // Only after a particle moved far in one step (maxDisp_ huge):
+        // all of storage is a superset of the stencil, slow but exact
+        begin[0] = 0;
+        end[0] = grid_.nPoints();
+        return 1;
     }
 
     // Rows (j, k) before firstRow = j + ny k are skipped
