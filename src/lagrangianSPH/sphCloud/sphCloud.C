@@ -1724,22 +1724,20 @@ Foam::scalar Foam::sphCloud::meanNeighbours() const
     for (label i = 0; i < n; ++i)
     {
         const point& pi = positions_[i];
+        label rBegin[maxCellRanges], rEnd[maxCellRanges];
+        const label nr =
+            cellRanges(pi, support + maxDisp_, 0, rBegin, rEnd);
         label count = 0;
-        forAllRanges
-        (
-            pi,
-            support + maxDisp_,
-            [&](const label b, const label e)
+        for (label r = 0; r < nr; ++r)
+        {
+            for (label j = rBegin[r]; j < rEnd[r]; ++j)
             {
-                for (label j = b; j < e; ++j)
+                if (j != i && magSqr(pi - positions_[j]) < s2)
                 {
-                    if (j != i && magSqr(pi - positions_[j]) < s2)
-                    {
-                        ++count;
-                    }
+                    ++count;
                 }
             }
-        );
+        }
         total += count;
     }
 

@@ -749,16 +749,6 @@ private:
             label* __restrict__ end
         ) const;
 
-        //- Call f(begin, end) for each range of cellRanges
-        template<class RangeFunction>
-        inline void forAllRanges
-        (
-            const point& p,
-            const scalar R,
-            RangeFunction&& f,
-            const label firstRow = 0
-        ) const;
-
         //- First row of cells that can hold a partner after particle i
         //  in storage order: the row of its binned cell (storage is in
         //  cell order); 0 if the grid does not match the particles

@@ -153,24 +153,6 @@ inline Foam::label Foam::sphCloud::partnerRanges
 }
 
 
-template<class RangeFunction>
-inline void Foam::sphCloud::forAllRanges
-(
-    const point& p,
-    const scalar R,
-    RangeFunction&& f,
-    const label firstRow
-) const
-{
-    label begin[maxCellRanges], end[maxCellRanges];
-    const label nr = cellRanges(p, R, firstRow, begin, end);
-    for (label r = 0; r < nr; ++r)
-    {
-        f(begin[r], end[r]);
-    }
-}
-
-
 inline Foam::label Foam::sphCloud::firstPartnerRow(const label i) const
 {
     return
