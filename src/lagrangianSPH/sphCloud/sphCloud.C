@@ -1726,7 +1726,7 @@ Foam::scalar Foam::sphCloud::meanNeighbours() const
         const point& pi = positions_[i];
         label rBegin[maxCellRanges], rEnd[maxCellRanges];
         const label nr =
-            cellRanges(pi, support + maxDisp_, 0, rBegin, rEnd);
+            cellRanges(pi, support + maxDisp_, 0, 0, rBegin, rEnd);
         label count = 0;
         for (label r = 0; r < nr; ++r)
         {

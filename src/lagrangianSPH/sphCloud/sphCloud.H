@@ -307,6 +307,16 @@ public:
     //  maxDisp_ stays below the skin (beyond: one range of all storage)
     static constexpr label maxCellRanges = 512;
 
+    //- Doubles per SIMD vector of the pair loops (the library is built
+    //  with -march=native)
+    #if defined(__AVX512F__)
+    static constexpr label simdLanes = 8;
+    #elif defined(__AVX__)
+    static constexpr label simdLanes = 4;
+    #else
+    static constexpr label simdLanes = 2;
+    #endif
+
     //- Wall triangles cached per particle (findWallContacts)
     static constexpr label wallCacheCapacity = 32;
 
@@ -723,16 +733,20 @@ private:
         //- The index ranges [begin[r], end[r]) of grid cells that may
         //  hold a particle within R of p (binned positions are at most
         //  maxDisp_ from the current ones; R includes it), skipping the
-        //  rows of cells (j, k) before firstRow = j + ny k; returns their
-        //  number (at most maxCellRanges).  The pair loops run over them
-        //  in the sweep itself, not in a lambda: through a lambda's
-        //  references gcc must assume that the stores to the accumulators
-        //  change the operands, and it leaves the loop scalar for AVX2
+        //  rows of cells (j, k) before firstRow = j + ny k and the
+        //  indices before firstIndex; returns their number (at most
+        //  maxCellRanges).  The ranges are widened to whole SIMD vectors
+        //  (simdLanes) with particles beyond R where the cells allow.
+        //  The pair loops run over them in the sweep itself, not in a
+        //  lambda: through a lambda's references gcc must assume that the
+        //  stores to the accumulators change the operands, and it leaves
+        //  the loop scalar for AVX2
         inline label cellRanges
         (
             const point& p,
             const scalar R,
             const label firstRow,
+            const label firstIndex,
             label* __restrict__ begin,
             label* __restrict__ end
         ) const;

@@ -33,6 +33,7 @@ inline Foam::label Foam::sphCloud::cellRanges
     const point& p,
     const scalar R,
     const label firstRow,
+    const label firstIndex,
     label* __restrict__ begin,
     label* __restrict__ end
 ) const
@@ -67,9 +68,9 @@ inline Foam::label Foam::sphCloud::cellRanges
     {
         // Only after a particle moved far in one step (maxDisp_ huge):
         // all of storage is a superset of the stencil, slow but exact
-        begin[0] = 0;
+        begin[0] = firstIndex;
         end[0] = grid_.nPoints();
-        return 1;
+        return begin[0] < end[0] ? 1 : 0;
     }
 
     // Rows (j, k) before firstRow = j + ny k are skipped
@@ -104,14 +105,29 @@ inline Foam::label Foam::sphCloud::cellRanges
             const label i1 = cellOf(rel.x() + rx, nc.x());
             const label row = nc.x()*(j + nc.y()*k);
 
-            label b = cellStart[row + i0];
-            label e = cellStart[row + i1 + 1];
-            if (trim)
+            const label rowBegin = max(cellStart[row + i0], firstIndex);
+            const label rowEnd = cellStart[row + i1 + 1];
+            label b = rowBegin;
+            label e = rowEnd;
+            if (trim && b < e)
             {
                 // and of those only the particles within the chord: a
                 // partner within R of p was binned within rx of p.x()
                 b = std::lower_bound(bx + b, bx + e, p.x() - rx) - bx;
                 e = std::upper_bound(bx + b, bx + e, p.x() + rx) - bx;
+
+                // Widened to whole SIMD vectors where these cells allow,
+                // so the loops run no scalar remainder: the particles
+                // added were binned beyond the chord, so they are beyond
+                // the support and their terms exact zeros
+                if (b < e)
+                {
+                    const label missing =
+                        (simdLanes - (e - b) % simdLanes) % simdLanes;
+                    const label e1 = min(e + missing, rowEnd);
+                    b = max(b - (missing - (e1 - e)), rowBegin);
+                    e = e1;
+                }
             }
             if (b < e)
             {
@@ -135,21 +151,7 @@ inline Foam::label Foam::sphCloud::partnerRanges
     label* __restrict__ end
 ) const
 {
-    const label nr = cellRanges(p, R, firstPartnerRow(i), begin, end);
-
-    label kept = 0;
-    for (label r = 0; r < nr; ++r)
-    {
-        const label b = max(begin[r], i + 1);
-        if (b < end[r])
-        {
-            begin[kept] = b;
-            end[kept] = end[r];
-            ++kept;
-        }
-    }
-
-    return kept;
+    return cellRanges(p, R, firstPartnerRow(i), i + 1, begin, end);
 }
 
 

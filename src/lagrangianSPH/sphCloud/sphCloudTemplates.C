@@ -711,7 +711,8 @@ void Foam::sphCloud::shepardSweep(const Kernel& kernel)
         scalar sumM = 0, sumV = 0;
 
         label rBegin[maxCellRanges], rEnd[maxCellRanges];
-        const label nr = cellRanges(point(xi, yi, zi), R, 0, rBegin, rEnd);
+        const label nr =
+            cellRanges(point(xi, yi, zi), R, 0, 0, rBegin, rEnd);
         for (label r = 0; r < nr; ++r)
         {
             const label e = rEnd[r];
