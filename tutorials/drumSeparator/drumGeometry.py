@@ -398,10 +398,13 @@ def build(p):
 
     # Remove zones
     SRZ = ((xl0, yFloor, zl0 + t), (xl1, yTop, zl1 - t))
-    FRZ = ((-R, -1.2*R, -1.2*R), (-0.005, 1.2*R, 1.2*R))
+    # Both boxes start 1 mm beyond their plate: water that runs down the
+    # plate's outer face (3-4 mm off it at h = 8 mm) falls through a wider
+    # gap to the bottom of the domain, uncounted by the zone
+    FRZ = ((-R, -1.2*R, -1.2*R), (-0.001, 1.2*R, 1.2*R))
     # Beyond the feed end: what splashes out through the feed window (a
     # real loss of the machine, booked apart from leaks out of the domain)
-    spill = ((L + 0.005, -1.2*R, -1.2*R), (L + R, 1.2*R, 1.2*R))
+    spill = ((L + 0.001, -1.2*R, -1.2*R), (L + R, 1.2*R, 1.2*R))
     domain = ((-R - 0.01, -half - 0.01, -half - 0.01),
               (L + 0.1*R, half + 0.01, half + 0.01))
 
