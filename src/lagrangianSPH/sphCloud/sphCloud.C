@@ -637,54 +637,31 @@ void Foam::sphCloud::resizeWork()
 
 void Foam::sphCloud::resizePairData(const label n)
 {
-    // Padded: a chunk of simdWidth lanes may read past the last particle
-    const label np = n + simdWidth;
-    sx_.setSize(np);
-    sy_.setSize(np);
-    sz_.setSize(np);
-    sux_.setSize(np);
-    suy_.setSize(np);
-    suz_.setSize(np);
-    sInvRho_.setSize(np);
-    sP_.setSize(np);
-    sInvEps_.setSize(np);
+    // No padding: the ranges of cellRanges lie within [0, n)
+    sx_.setSize(n);
+    sy_.setSize(n);
+    sz_.setSize(n);
+    sux_.setSize(n);
+    suy_.setSize(n);
+    suz_.setSize(n);
+    sInvRho_.setSize(n);
+    sP_.setSize(n);
+    sInvEps_.setSize(n);
     if (deltaSPH_ > 0)
     {
-        sRhoI_.setSize(np);
+        sRhoI_.setSize(n);
     }
     if (ddRenormalised_)
     {
-        sGx_.setSize(np);
-        sGy_.setSize(np);
-        sGz_.setSize(np);
+        sGx_.setSize(n);
+        sGy_.setSize(n);
+        sGz_.setSize(n);
     }
     if (xsphContinuity_)
     {
-        svx_.setSize(np);
-        svy_.setSize(np);
-        svz_.setSize(np);
-    }
-
-    // Benign padding: far away, unit density, no mass
-    for (label i = n; i < np; ++i)
-    {
-        sx_[i] = sy_[i] = sz_[i] = GREAT;
-        sux_[i] = suy_[i] = suz_[i] = 0;
-        sInvRho_[i] = 1;
-        sP_[i] = 0;
-        sInvEps_[i] = 1;
-        if (deltaSPH_ > 0)
-        {
-            sRhoI_[i] = 1;
-        }
-        if (ddRenormalised_)
-        {
-            sGx_[i] = sGy_[i] = sGz_[i] = 0;
-        }
-        if (xsphContinuity_)
-        {
-            svx_[i] = svy_[i] = svz_[i] = 0;
-        }
+        svx_.setSize(n);
+        svy_.setSize(n);
+        svz_.setSize(n);
     }
 }
 

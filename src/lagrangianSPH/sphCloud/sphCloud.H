@@ -296,9 +296,6 @@ class sphCloud
 {
 public:
 
-    //- Lanes of the pair-loop chunks (8 doubles: one AVX-512 register)
-    static constexpr label simdWidth = 8;
-
     //- Most accumulators of a pair loop
     static constexpr label maxPairComponents = 12;
 
