@@ -376,6 +376,7 @@ void Foam::demCloud::buildWallCandidates(const scalar fraction)
 
 void Foam::demCloud::rebuildNeighbours(const scalar fraction)
 {
+    const clockTime timer;
     const label n = size();
     ++nRebuilds_;
 
@@ -472,6 +473,7 @@ void Foam::demCloud::rebuildNeighbours(const scalar fraction)
 
     x0_ = x_;
     rebuild_ = false;
+    rebuildTime_ += timer.elapsedTime();
 }
 
 
@@ -812,6 +814,7 @@ Foam::demCloud::demCloud
     nPairContacts_(0),
     nWallContacts_(0),
     evolveTime_(0),
+    rebuildTime_(0),
     evolveCpuTime_(0),
     nParticleSteps_(0),
     writeVTK_(true),
@@ -979,6 +982,12 @@ void Foam::demCloud::evolve()
     nSubCycles_ = max(label(1), label(std::ceil(Dt/deltaTDem_ - 1e-9)));
     const scalar dt = Dt/nSubCycles_;
     deltaTDem_ = dt;
+
+    // The moving walls' frames at the sub-steps, once for all grains
+    for (const triSurfaceWall& w : walls_)
+    {
+        w.prepareSubSteps(nSubCycles_);
+    }
 
     if (size() || rebuild_)
     {

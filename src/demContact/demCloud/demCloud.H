@@ -307,6 +307,10 @@ private:
             //- Wall time in evolve() [s]
             scalar evolveTime_;
 
+            //- Wall time of it in the neighbour-list rebuilds [s] (on one
+            //  thread: the others wait)
+            scalar rebuildTime_;
+
             //- CPU time (all threads) in evolve() [s]
             scalar evolveCpuTime_;
 

@@ -356,7 +356,7 @@ bool Foam::demCloud::writeObject
         << "    DEM: " << particleStepsPerSecond() << " particle-steps/s ("
         << evolveTime_ << " s in evolve), " << particleStepsPerCpuSecond()
         << " per CPU second (" << evolveCpuTime_ << " s), " << nRebuilds_
-        << " neighbour-list rebuilds" << endl;
+        << " neighbour-list rebuilds (" << rebuildTime_ << " s)" << endl;
 
     return ok;
 }

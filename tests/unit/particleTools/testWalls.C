@@ -578,6 +578,86 @@ TEST(walls, rotatingWallOffAxisVelocity)
 }
 
 
+TEST(walls, subStepFramesMatchTheScrewOfTheStep)
+{
+    // prepareSubSteps tabulates the body frames of the fractions k/nSub:
+    // the queries there must give what the screw of the step gives
+    // (a wall of the same case that was not prepared), to round-off
+    const fileName dir
+    (
+        makeCase
+        (
+            "walls { w { file \"cube.stl\";"
+            " solidBodyMotionFunction rotatingMotion; origin (2 1 0);"
+            " axis (1 1 1); omega 3; } }",
+            0.01
+        )
+    );
+    autoPtr<Time> runTime(makeTime(dir));
+    wallList prepared(runTime());
+    wallList plain(runTime());
+    const label nSub = 7;
+    Random rnd(5);
+    label nContacts = 0;
+    for (label step = 0; step < 3; ++step)
+    {
+        ++runTime();
+        prepared.move();
+        plain.move();
+        prepared[0].prepareSubSteps(nSub);
+
+        for (label k = 1; k <= nSub; ++k)
+        {
+            const scalar fraction = scalar(k)/nSub;
+            for (label i = 0; i < 200; ++i)
+            {
+                const point p
+                (
+                    -0.3 + 1.6*rnd.sample01<scalar>(),
+                    -0.3 + 1.6*rnd.sample01<scalar>(),
+                    -0.3 + 1.6*rnd.sample01<scalar>()
+                );
+                EXPECT_LT
+                (
+                    mag
+                    (
+                        prepared[0].bodyPoint(p, fraction)
+                      - plain[0].bodyPoint(p, fraction)
+                    ),
+                    1e-13
+                );
+
+                DynamicList<wallContact> a, b;
+                prepared.findContacts(p, 0.2, a, fraction);
+                plain.findContacts(p, 0.2, b, fraction);
+                ASSERT_EQ(a.size(), b.size()) << str(p) << " " << fraction;
+                forAll(a, j)
+                {
+                    EXPECT_LT(mag(a[j].position - b[j].position), 1e-13);
+                    // (p - q)/|p - q|: the points' round-off over the gap
+                    EXPECT_LT
+                    (
+                        mag(a[j].normal - b[j].normal),
+                        1e-13*(1 + 1/max(b[j].distance, 1e-6))
+                    )   << "distance " << b[j].distance;
+                    EXPECT_NEAR(a[j].distance, b[j].distance, 1e-13);
+                    EXPECT_LT(mag(a[j].velocity - b[j].velocity), 1e-12);
+                }
+                nContacts += a.size();
+            }
+        }
+    }
+    EXPECT_GT(nContacts, 500);
+
+    // A move clears the frames: the next step's queries are the screw's
+    ++runTime();
+    prepared.move();
+    plain.move();
+    const point p(0.5, 0.5, 1.1);
+    EXPECT_EQ(prepared[0].bodyPoint(p, 3.0/7), plain[0].bodyPoint(p, 3.0/7));
+}
+
+
 TEST(walls, linearMotionVelocityAndPosition)
 {
     const fileName dir

@@ -315,6 +315,9 @@ Foam::triSurfaceWall::triSurfaceWall
     omega_(Zero),
     U0_(Zero),
     bounds_(),
+    nSubFrames_(0),
+    subFrameA_(),
+    subFrameB_(),
     triEdges_(),
     faceNormals_(),
     tree_(),
@@ -364,6 +367,40 @@ void Foam::triSurfaceWall::move()
         updateScrew(time_.deltaTValue());
         updateBounds();
     }
+    nSubFrames_ = 0;
+}
+
+
+void Foam::triSurfaceWall::prepareSubSteps(const label nSub) const
+{
+    nSubFrames_ = 0;
+    if (!motionPtr_.valid() || nSub < 2)
+    {
+        return;
+    }
+    if (subFrameA_.size() < nSub)
+    {
+        subFrameA_.setSize(nSub);
+        subFrameB_.setSize(nSub);
+    }
+
+    // The map is affine: its columns from the images of the unit vectors
+    for (label k = 1; k < nSub; ++k)
+    {
+        const scalar fraction = scalar(k)/nSub;
+        const vector b(bodyPoint(Zero, fraction));
+        const vector ax(bodyPoint(vector(1, 0, 0), fraction) - b);
+        const vector ay(bodyPoint(vector(0, 1, 0), fraction) - b);
+        const vector az(bodyPoint(vector(0, 0, 1), fraction) - b);
+        subFrameA_[k] = tensor
+        (
+            ax.x(), ay.x(), az.x(),
+            ax.y(), ay.y(), az.y(),
+            ax.z(), ay.z(), az.z()
+        );
+        subFrameB_[k] = b;
+    }
+    nSubFrames_ = nSub;
 }
 
 
@@ -376,6 +413,11 @@ Foam::point Foam::triSurfaceWall::bodyPoint
     if (!motionPtr_.valid())
     {
         return p;
+    }
+    const label k = subFrame(fraction);
+    if (k >= 0)
+    {
+        return (subFrameA_[k] & p) + subFrameB_[k];
     }
     const scalar mu = 1 - fraction;
     return T_.invTransformPoint(mag(mu) > SMALL ? screwMove(p, mu) : p);
@@ -497,6 +539,7 @@ Foam::label Foam::triSurfaceWall::findContacts
     const bool moving = motionPtr_.valid();
     const scalar mu = 1 - fraction;
     const bool subStep = moving && mag(mu) > SMALL;
+    const label frame = subStep ? subFrame(fraction) : -1;
 
     // Query point in the body frame
     const point pb(bodyPoint(p, fraction));
@@ -622,9 +665,14 @@ Foam::label Foam::triSurfaceWall::findContacts
             continue;
         }
 
-        // Back to the world frame
+        // Back to the world frame (a tabulated frame is a rotation:
+        // its inverse is its transpose)
         point q(h.position);
-        if (moving)
+        if (frame >= 0)
+        {
+            q = (q - subFrameB_[frame]) & subFrameA_[frame];
+        }
+        else if (moving)
         {
             q = T_.transformPoint(q);
             if (subStep)
@@ -643,7 +691,11 @@ Foam::label Foam::triSurfaceWall::findContacts
         {
             // Centre on the surface: fall back to the face normal
             n = faceNormals_[h.face];
-            if (moving)
+            if (frame >= 0)
+            {
+                n = n & subFrameA_[frame];
+            }
+            else if (moving)
             {
                 n = T_.r().transform(n);
                 if (subStep)

@@ -150,6 +150,13 @@ class triSurfaceWall
         //- World bounding box at the current time
         boundBox bounds_;
 
+        //- Body frames of the sub-steps k/nSub, k = 1 .. nSub - 1, of this
+        //  step (prepareSubSteps): pb = A p + b, so that a query there
+        //  needs no trigonometry.  A cache of the screw (cleared by move)
+        mutable label nSubFrames_;
+        mutable List<tensor> subFrameA_;
+        mutable List<vector> subFrameB_;
+
 
         // Body-frame triangle data
 
@@ -200,6 +207,9 @@ class triSurfaceWall
 
         //- Rotate a world vector by the screw rotation, fraction mu
         vector screwRotate(const vector& v, const scalar mu) const;
+
+        //- The sub-step frame of fraction (0, 1) if tabulated, else -1
+        inline label subFrame(const scalar fraction) const;
 
 
 public:
@@ -265,6 +275,12 @@ public:
             //- Update the transformation to the current time (once per
             //  time step; a second call in the same step does nothing)
             void move();
+
+            //- Tabulate the body frames at the fractions k/nSub of this
+            //  step (a sub-cycled step queries the wall at each): a query
+            //  at one of them then maps points without trigonometry.
+            //  Not thread-safe: call outside parallel regions
+            void prepareSubSteps(const label nSub) const;
 
 
         // Query

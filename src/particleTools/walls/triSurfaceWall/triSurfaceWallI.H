@@ -81,6 +81,27 @@ inline Foam::vector Foam::triSurfaceWall::velocity(const point& x) const
 }
 
 
+inline Foam::label Foam::triSurfaceWall::subFrame
+(
+    const scalar fraction
+) const
+{
+    if (nSubFrames_ > 1)
+    {
+        const label k = label(fraction*nSubFrames_ + 0.5);
+        if
+        (
+            k > 0 && k < nSubFrames_
+         && mag(fraction*nSubFrames_ - k) < 1e-9
+        )
+        {
+            return k;
+        }
+    }
+    return -1;
+}
+
+
 inline const Foam::boundBox& Foam::triSurfaceWall::bounds() const
 {
     return bounds_;
