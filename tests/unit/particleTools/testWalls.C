@@ -549,18 +549,21 @@ TEST(walls, nearestDistanceIsTheExactDistanceWithinTheRadius)
 }
 
 
+//- The unit cube turning at 3 rad/s about an axis through (2, 1, 0)
+const std::string offAxisRotatingCube
+(
+    "walls { w { file \"cube.stl\";"
+    " solidBodyMotionFunction rotatingMotion; origin (2 1 0);"
+    " axis (1 1 1); omega 3; } }"
+);
+
+
 TEST(walls, rotatingWallOffAxisVelocity)
 {
     // Rotation about an axis through (2, 1, 0): U = omega ^ (x - origin)
     const fileName dir
     (
-        makeCase
-        (
-            "walls { w { file \"cube.stl\";"
-            " solidBodyMotionFunction rotatingMotion; origin (2 1 0);"
-            " axis (1 1 1); omega 3; } }",
-            0.001
-        )
+        makeCase(offAxisRotatingCube, 0.001)
     );
     autoPtr<Time> runTime(makeTime(dir));
     wallList walls(runTime());
@@ -585,13 +588,7 @@ TEST(walls, subStepFramesMatchTheScrewOfTheStep)
     // (a wall of the same case that was not prepared), to round-off
     const fileName dir
     (
-        makeCase
-        (
-            "walls { w { file \"cube.stl\";"
-            " solidBodyMotionFunction rotatingMotion; origin (2 1 0);"
-            " axis (1 1 1); omega 3; } }",
-            0.01
-        )
+        makeCase(offAxisRotatingCube, 0.01)
     );
     autoPtr<Time> runTime(makeTime(dir));
     wallList prepared(runTime());
