@@ -238,8 +238,27 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                     const scalar dz = zi - z[j];
                     const scalar r2 = dx*dx + dy*dy + dz*dz;
 
-                    scalar w, f;
-                    kernel.evaluate(r2, w, f);
+                    // F = fNum/fDen, 1/(rho_a + rho_b) and, with the
+                    // diffusion, 1/(r^2 + delta^2) from one division
+                    scalar w, fNum, fDen;
+                    kernel.evaluateQuotient(r2, w, fNum, fDen);
+                    scalar invFDen, invRhoSum, invR2Eta2 = 0;
+                    if (DensityDiffusion)
+                    {
+                        reciprocals
+                        (
+                            fDen, rhoi + rho[j], r2 + eta2,
+                            invFDen, invRhoSum, invR2Eta2
+                        );
+                    }
+                    else
+                    {
+                        reciprocals
+                        (
+                            fDen, rhoi + rho[j], invFDen, invRhoSum
+                        );
+                    }
+                    const scalar f = fNum*invFDen;
 
                     const scalar mj = m[j];
                     const scalar uxab = uxi - ux[j];
@@ -256,7 +275,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                     lR += mj*invEps[j]*cr;
                     aR[j - off] += mi*invEpsi*cr;
 
-                    const scalar xc = xsph(w, rhoi, rho[j]);
+                    const scalar xc = xsph(w, invRhoSum);
                     lS += mj*xc;
                     aS[j - off] += mi*xc;
                     lVx -= mj*xc*uxab;
@@ -285,7 +304,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                             )
                           : rhoIi - rhoI[j]
                           - (hx*dx + hy*dy + hz*dz);
-                        const scalar dc = dRho*diffusion(f, r2, eta2);
+                        const scalar dc = dRho*diffusion(f, r2, invR2Eta2);
                         lD += mj*invRho[j]*dc;
                         aD[j - off] -= vi*dc;
                     }
@@ -539,13 +558,18 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                     const scalar dz = zi - z[j];
                     const scalar r2 = dx*dx + dy*dy + dz*dz;
 
-                    scalar w, f;
-                    kernel.evaluate(r2, w, f);
+                    // F = fNum/fDen and 1/(r^2 + delta^2) from one
+                    // division
+                    scalar w, fNum, fDen;
+                    kernel.evaluateQuotient(r2, w, fNum, fDen);
+                    scalar invFDen, invR2Eta2;
+                    reciprocals(fDen, r2 + eta2, invFDen, invR2Eta2);
+                    const scalar f = fNum*invFDen;
 
                     const scalar pc =
                         pressure(f, Pi, invEpsi, P[j], invEps[j]);
                     const scalar vc =
-                        viscous(f, r2, nu, invRhoi, invRho[j], eta2);
+                        viscous(f, r2, nu, invRhoi, invRho[j], invR2Eta2);
 
                     const scalar gx = pc*dx + vc*(uxi - ux[j]);
                     const scalar gy = pc*dy + vc*(uyi - uy[j]);

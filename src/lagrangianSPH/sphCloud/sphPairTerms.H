@@ -64,10 +64,11 @@ inline scalar continuity(const scalar F, const scalar uabDotRab)
 }
 
 
-//- XSPH: W_ab/rhoHat_ab with rhoHat_ab = (rho_a + rho_b)/2
-inline scalar xsph(const scalar W, const scalar rhoa, const scalar rhob)
+//- XSPH: W_ab/rhoHat_ab with rhoHat_ab = (rho_a + rho_b)/2, from
+//  invRhoSum = 1/(rho_a + rho_b)
+inline scalar xsph(const scalar W, const scalar invRhoSum)
 {
-    return 2*W/(rhoa + rhob);
+    return 2*W*invRhoSum;
 }
 
 
@@ -90,7 +91,7 @@ inline scalar pressure
 
 
 //- Morris viscosity: nu (1/rho_a + 1/rho_b) (r_ab . grad_a W_ab)
-//  /(r_ab^2 + delta^2)
+//  /(r_ab^2 + delta^2), from invR2Eta2 = 1/(r_ab^2 + delta^2)
 inline scalar viscous
 (
     const scalar F,
@@ -98,19 +99,62 @@ inline scalar viscous
     const scalar nu,
     const scalar invRhoa,
     const scalar invRhob,
-    const scalar eta2
+    const scalar invR2Eta2
 )
 {
-    return nu*(invRhoa + invRhob)*F*r2/(r2 + eta2);
+    return nu*(invRhoa + invRhob)*F*r2*invR2Eta2;
 }
 
 
 //- Molteni-Colagrossi density diffusion: (r_ab . grad_a W_ab)
-//  /(r_ab^2 + delta^2), to be multiplied by 2 V_b (rho_a - rho_b) for a
-//  and 2 V_a (rho_b - rho_a) for b
-inline scalar diffusion(const scalar F, const scalar r2, const scalar eta2)
+//  /(r_ab^2 + delta^2), from invR2Eta2 = 1/(r_ab^2 + delta^2), to be
+//  multiplied by 2 V_b (rho_a - rho_b) for a and 2 V_a (rho_b - rho_a)
+//  for b
+inline scalar diffusion
+(
+    const scalar F,
+    const scalar r2,
+    const scalar invR2Eta2
+)
 {
-    return F*r2/(r2 + eta2);
+    return F*r2*invR2Eta2;
+}
+
+
+//- The reciprocals of a and b from one division.  The divisions and the
+//  square root bound the pair loops' speed: a vector division holds the
+//  divider for about 5 cycles, a product takes half a cycle (Zen 3).
+//  Each reciprocal is within a few ulp of its own division
+inline void reciprocals
+(
+    const scalar a,
+    const scalar b,
+    scalar& invA,
+    scalar& invB
+)
+{
+    const scalar i = 1/(a*b);
+    invA = i*b;
+    invB = i*a;
+}
+
+
+//- The reciprocals of a, b and c from one division
+inline void reciprocals
+(
+    const scalar a,
+    const scalar b,
+    const scalar c,
+    scalar& invA,
+    scalar& invB,
+    scalar& invC
+)
+{
+    const scalar bc = b*c;
+    const scalar i = 1/(a*bc);
+    invA = i*bc;
+    invB = i*a*c;
+    invC = i*a*b;
 }
 
 

@@ -39,9 +39,12 @@ Description
 #include "sphKernel.H"
 #include "cubicSpline.H"
 #include "wendlandC2.H"
+#include "sphPairTerms.H"
 #include "taitEquationOfState.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
+#include "Random.H"
+#include <limits>
 
 using namespace Foam;
 
@@ -202,6 +205,20 @@ TEST(sphKernel, fastPathMatchesVirtual)
         wc.evaluate(r*r, w, f);
         EXPECT_NEAR(w, wc.W(r), 1e-12*wc.W(0));
         EXPECT_NEAR(f, wc.F(r), 1e-10*std::abs(wc.F(h)));
+
+        // The pair loops' form: F as a quotient with a positive divisor
+        scalar fNum, fDen;
+        cs.evaluateQuotient(r*r, w, fNum, fDen);
+        EXPECT_GT(fDen, 0);
+        EXPECT_NEAR(w, cs.W(r), 1e-12*cs.W(0));
+        EXPECT_NEAR(fNum/fDen, cs.F(r), 1e-10*std::abs(cs.F(h)));
+        wc.evaluateQuotient(r*r, w, fNum, fDen);
+        EXPECT_GT(fDen, 0);
+        EXPECT_NEAR(w, wc.W(r), 1e-12*wc.W(0));
+        EXPECT_NEAR(fNum/fDen, wc.F(r), 1e-10*std::abs(wc.F(h)));
+        base.sphKernel::evaluateQuotient(r*r, wb, fNum, fDen);
+        EXPECT_GT(fDen, 0);
+        EXPECT_NEAR(fNum/fDen, cs.F(r), 1e-10*std::abs(cs.F(h)));
     }
 
     // The self pair: no force, finite
@@ -209,6 +226,32 @@ TEST(sphKernel, fastPathMatchesVirtual)
     cs.evaluate(0, w, f);
     EXPECT_EQ(f, 0);
     EXPECT_DOUBLE_EQ(w, cs.W(0));
+}
+
+
+TEST(sphPairTerms, sharedReciprocalsMatchTheirDivisions)
+{
+    // Over the pair loops' ranges (a kernel divisor from 1e-14 m, a
+    // density sum near 2000 kg/m3, r^2 + delta^2 from 1e-8 m2) and beyond:
+    // each reciprocal within 4 ulp of its own division
+    Random rnd(1234);
+    const scalar tol = 4*std::numeric_limits<scalar>::epsilon();
+    for (label i = 0; i < 10000; ++i)
+    {
+        const scalar a = std::pow(10, -14 + 14*rnd.sample01<scalar>());
+        const scalar b = 1e3 + 2e3*rnd.sample01<scalar>();
+        const scalar c = std::pow(10, -8 + 8*rnd.sample01<scalar>());
+
+        scalar ia, ib, ic;
+        sphPairTerms::reciprocals(a, b, c, ia, ib, ic);
+        EXPECT_NEAR(ia*a, 1, tol) << a << " " << b << " " << c;
+        EXPECT_NEAR(ib*b, 1, tol);
+        EXPECT_NEAR(ic*c, 1, tol);
+
+        sphPairTerms::reciprocals(a, c, ia, ic);
+        EXPECT_NEAR(ia*a, 1, tol);
+        EXPECT_NEAR(ic*c, 1, tol);
+    }
 }
 
 

@@ -175,8 +175,15 @@ public:
             return qFloor_ > 0;
         }
 
-        //- Branch-free W and F from r^2, for the pair loops
-        inline void evaluate(const scalar r2, scalar& w, scalar& f) const
+        //- Branch-free W and F = fNum/fDen from r^2, for the pair loops
+        //  that take F's division into one shared with their own terms
+        inline void evaluateQuotient
+        (
+            const scalar r2,
+            scalar& w,
+            scalar& fNum,
+            scalar& fDen
+        ) const
         {
             const scalar r = std::sqrt(r2);
             const scalar q = r*invH_;
@@ -186,7 +193,16 @@ public:
             const scalar s2 = s*s;
             w = alpha_*(0.25*t2*t - s2*s);
             const scalar d = 3*s2 - 0.75*t2;
-            f = alphaOverH_*(q < qFloor_ ? scalar(-1) : d)/max(r, 1e-12*h_);
+            fNum = alphaOverH_*(q < qFloor_ ? scalar(-1) : d);
+            fDen = max(r, 1e-12*h_);
+        }
+
+        //- Branch-free W and F from r^2, for the pair loops
+        inline void evaluate(const scalar r2, scalar& w, scalar& f) const
+        {
+            scalar fNum, fDen;
+            evaluateQuotient(r2, w, fNum, fDen);
+            f = fNum/fDen;
         }
 };
 
