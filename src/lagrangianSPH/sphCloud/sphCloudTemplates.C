@@ -76,6 +76,7 @@ Description
 
 #include "sphCloud.H"
 #include "sphPairTerms.H"
+#include "sphKernelQuotient.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -241,7 +242,10 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                     // F = fNum/fDen, 1/(rho_a + rho_b) and, with the
                     // diffusion, 1/(r^2 + delta^2) from one division
                     scalar w, fNum, fDen;
-                    kernel.evaluateQuotient(r2, w, fNum, fDen);
+                    sphKernels::evaluateQuotient
+                    (
+                        kernel, r2, w, fNum, fDen
+                    );
                     scalar invFDen, invRhoSum, invR2Eta2 = 0;
                     if (DensityDiffusion)
                     {
@@ -561,7 +565,10 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
                     // F = fNum/fDen and 1/(r^2 + delta^2) from one
                     // division
                     scalar w, fNum, fDen;
-                    kernel.evaluateQuotient(r2, w, fNum, fDen);
+                    sphKernels::evaluateQuotient
+                    (
+                        kernel, r2, w, fNum, fDen
+                    );
                     scalar invFDen, invR2Eta2;
                     reciprocals(fDen, r2 + eta2, invFDen, invR2Eta2);
                     const scalar f = fNum*invFDen;

@@ -40,6 +40,7 @@ Description
 #include "cubicSpline.H"
 #include "wendlandC2.H"
 #include "sphPairTerms.H"
+#include "sphKernelQuotient.H"
 #include "taitEquationOfState.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
@@ -208,16 +209,17 @@ TEST(sphKernel, fastPathMatchesVirtual)
 
         // The pair loops' form: F as a quotient with a positive divisor
         scalar fNum, fDen;
-        cs.evaluateQuotient(r*r, w, fNum, fDen);
+        sphKernels::evaluateQuotient(cs, r*r, w, fNum, fDen);
         EXPECT_GT(fDen, 0);
+        EXPECT_LE(fDen, r + 1e-12*h);
         EXPECT_NEAR(w, cs.W(r), 1e-12*cs.W(0));
         EXPECT_NEAR(fNum/fDen, cs.F(r), 1e-10*std::abs(cs.F(h)));
-        wc.evaluateQuotient(r*r, w, fNum, fDen);
-        EXPECT_GT(fDen, 0);
+        sphKernels::evaluateQuotient(wc, r*r, w, fNum, fDen);
+        EXPECT_EQ(fDen, 1);
         EXPECT_NEAR(w, wc.W(r), 1e-12*wc.W(0));
         EXPECT_NEAR(fNum/fDen, wc.F(r), 1e-10*std::abs(wc.F(h)));
-        base.sphKernel::evaluateQuotient(r*r, wb, fNum, fDen);
-        EXPECT_GT(fDen, 0);
+        sphKernels::evaluateQuotient(base, r*r, wb, fNum, fDen);
+        EXPECT_EQ(fDen, 1);
         EXPECT_NEAR(fNum/fDen, cs.F(r), 1e-10*std::abs(cs.F(h)));
     }
 

@@ -165,20 +165,6 @@ public:
             w = W(r);
             f = F(r);
         }
-
-        //- W and F = fNum/fDen from r^2 (the pair loops' form that lets
-        //  them share F's division with their own; here fDen = 1)
-        void evaluateQuotient
-        (
-            const scalar r2,
-            scalar& w,
-            scalar& fNum,
-            scalar& fDen
-        ) const
-        {
-            evaluate(r2, w, fNum);
-            fDen = 1;
-        }
 };
 
 

@@ -136,19 +136,6 @@ public:
             w = alpha_*t3*t*(2*q + 1);
             f = fCoeff_*t3;
         }
-
-        //- W and F = fNum/fDen from r^2; F needs no division here
-        inline void evaluateQuotient
-        (
-            const scalar r2,
-            scalar& w,
-            scalar& fNum,
-            scalar& fDen
-        ) const
-        {
-            evaluate(r2, w, fNum);
-            fDen = 1;
-        }
 };
 
 
