@@ -121,10 +121,11 @@ inline scalar diffusion
 }
 
 
-//- The reciprocals of a and b from one division.  The divisions and the
-//  square root bound the pair loops' speed: a vector division holds the
-//  divider for about 5 cycles, a product takes half a cycle (Zen 3).
-//  Each reciprocal is within a few ulp of its own division
+//- The reciprocals of a and b from one division.  A vector division
+//  holds the divider for several cycles, a product takes half a cycle;
+//  on the drum's scheme sharing it gave 1-2 % (AVX-512, README.md
+//  "Performance").  Each reciprocal is within a few ulp of its own
+//  division
 inline void reciprocals
 (
     const scalar a,
