@@ -27,7 +27,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
-#include "threadBuffers.H"
+#include "permuteList.H"
 #include "checkKeywords.H"
 #include "cubicSpline.H"
 #include "wendlandC2.H"
@@ -156,82 +156,7 @@ void Foam::sphCloud::readParameters()
         }
     }
 
-    // Density diffusion: none (default), molteniColagrossi or deltaSPH
-    {
-        const dictionary ddDict(dict.subOrEmptyDict("densityDiffusion"));
-        checkKeywords
-        (
-            ddDict,
-            "densityDiffusion",
-            wordList
-            ({
-                "type", "delta", "hydrostaticCorrection",
-                "renormalisationInterval"
-            })
-        );
-        const word ddType(ddDict.lookupOrDefault<word>("type", "none"));
-        if (ddType == "none")
-        {
-            deltaSPH_ = 0;
-        }
-        else if (ddType == "molteniColagrossi")
-        {
-            deltaSPH_ = ddDict.lookupOrDefault<scalar>("delta", 0.1);
-            ddHydrostatic_ =
-                ddDict.lookupOrDefault<Switch>("hydrostaticCorrection", true);
-            if (ddDict.found("renormalisationInterval"))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "entry 'densityDiffusion/renormalisationInterval' is"
-                    << " for type deltaSPH: molteniColagrossi has no"
-                    << " renormalisation" << exit(FatalIOError);
-            }
-            if (!(deltaSPH_ > 0))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "entry 'densityDiffusion/delta' must be > 0, got "
-                    << deltaSPH_ << exit(FatalIOError);
-            }
-        }
-        else if (ddType == "deltaSPH")
-        {
-            deltaSPH_ = ddDict.lookupOrDefault<scalar>("delta", 0.1);
-            ddRenormalised_ = true;
-            // The renormalised gradient removes every linear density
-            // field, the hydrostatic one included
-            ddHydrostatic_ = false;
-            if (ddDict.found("hydrostaticCorrection"))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "entry 'densityDiffusion/hydrostaticCorrection' is"
-                    << " for type molteniColagrossi: deltaSPH subtracts the"
-                    << " local density gradient, the hydrostatic one included"
-                    << exit(FatalIOError);
-            }
-            if (!(deltaSPH_ > 0))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "entry 'densityDiffusion/delta' must be > 0, got "
-                    << deltaSPH_ << exit(FatalIOError);
-            }
-            renormalisationInterval_ =
-                ddDict.lookupOrDefault<label>("renormalisationInterval", 1);
-            if (renormalisationInterval_ < 1)
-            {
-                FatalIOErrorInFunction(dict)
-                    << "entry 'densityDiffusion/renormalisationInterval'"
-                    << " must be at least 1 (force sweeps), got "
-                    << renormalisationInterval_ << exit(FatalIOError);
-            }
-        }
-        else
-        {
-            FatalIOErrorInFunction(dict)
-                << "unknown densityDiffusion type " << ddType
-                << ", valid types: (none molteniColagrossi deltaSPH)"
-                << exit(FatalIOError);
-        }
-    }
+    diffusion_ = densityDiffusion::New(dict);
 
     // Time-step criteria
     {
@@ -243,23 +168,18 @@ void Foam::sphCloud::readParameters()
         cflCoeff_ = tsDict.lookupOrDefault<scalar>("CFL", 0.2);
         viscousCoeff_ = tsDict.lookupOrDefault<scalar>("viscous", 0.125);
         forceCoeff_ = tsDict.lookupOrDefault<scalar>("force", 0.25);
-        wallCoeff_ = tsDict.lookupOrDefault<scalar>("wall", 0.5);
-        if
-        (
-            !(cflCoeff_ > 0) || !(viscousCoeff_ > 0) || !(forceCoeff_ > 0)
-         || !(wallCoeff_ > 0)
-        )
+        if (!(cflCoeff_ > 0) || !(viscousCoeff_ > 0) || !(forceCoeff_ > 0))
         {
             FatalIOErrorInFunction(dict)
-                << "entries 'timeStep/CFL', 'viscous', 'force' and 'wall'"
+                << "entries 'timeStep/CFL', 'viscous' and 'force'"
                 << " must be > 0, got " << cflCoeff_ << ", " << viscousCoeff_
-                << ", " << forceCoeff_ << ", " << wallCoeff_
-                << exit(FatalIOError);
+                << ", " << forceCoeff_ << exit(FatalIOError);
         }
     }
 
     // Neighbour search
     scalar cellFactor = 1;
+    scalar skin = 0;
     {
         const dictionary nsDict(dict.subOrEmptyDict("neighbourSearch"));
         checkKeywords
@@ -268,16 +188,13 @@ void Foam::sphCloud::readParameters()
             "neighbourSearch",
             wordList({"skin", "wallSkin", "wallCacheSkin", "cellFactor"})
         );
-        skin_ = h_*nsDict.lookupOrDefault<scalar>("skin", 0.2);
-        wallSkin_ = h_*nsDict.lookupOrDefault<scalar>("wallSkin", 2);
-        wallCacheSkin_ =
-            h_*nsDict.lookupOrDefault<scalar>("wallCacheSkin", 0.5);
+        skin = h_*nsDict.lookupOrDefault<scalar>("skin", 0.2);
         cellFactor = nsDict.lookupOrDefault<scalar>("cellFactor", 1);
-        if (!(skin_ >= 0) || !(wallSkin_ >= 0) || !(wallCacheSkin_ >= 0))
+        if (!(skin >= 0))
         {
             FatalIOErrorInFunction(dict)
-                << "entries 'neighbourSearch/skin', 'wallSkin' and"
-                << " 'wallCacheSkin' must be >= 0" << exit(FatalIOError);
+                << "entry 'neighbourSearch/skin' must be >= 0, got " << skin
+                << exit(FatalIOError);
         }
         if (!(cellFactor > 0.1 && cellFactor <= 1))
         {
@@ -286,7 +203,7 @@ void Foam::sphCloud::readParameters()
                 << " got " << cellFactor << exit(FatalIOError);
         }
     }
-    grid_.setCellSize(cellFactor*(kernel_->support() + skin_));
+    cells_.reset(cellFactor*(kernel_->support() + skin), skin);
 
     // Density range
     {
@@ -608,23 +525,14 @@ void Foam::sphCloud::resizeWork()
     drhodt_.setSize(n, Zero);
     dxsph_.setSize(n, Zero);
     dxsphNew_.setSize(n, Zero);
-    wallClear_.setSize(n);
-    wallClear_ = 0;
-    // New particles: no cached wall triangles (the cache is only ever a
-    // superset, so dropping it changes nothing but the time)
-    const label nW = walls_.size();
-    wallCacheState_.setSize(wallCacheSkin_ > 0 ? n : 0);
-    wallCacheState_ = 0;
-    wallCacheEnd_.setSize(wallCacheState_.size()*nW);
-    wallCacheFaces_.setSize(wallCacheState_.size()*wallCacheCapacity);
-    wallCacheRef_.setSize(wallCacheState_.size()*nW);
-    if (ddRenormalised_)
+    wallModel_->resize(n);
+    if (diffusion_->renormalised())
     {
         // New particles: no gradient until their first force sweep
         gradRho_.setSize(n, Zero);
         // and M_a summed afresh in the next one (kept between sums only
         // when they are sparse)
-        if (renormalisationInterval_ > 1)
+        if (diffusion_->renormalisationInterval() > 1)
         {
             invMoments_.setSize(n, symmTensor::I);
         }
@@ -647,11 +555,11 @@ void Foam::sphCloud::resizePairData(const label n)
     sInvRho_.setSize(n);
     sP_.setSize(n);
     sInvEps_.setSize(n);
-    if (deltaSPH_ > 0)
+    if (diffusion_->delta() > 0)
     {
         sRhoI_.setSize(n);
     }
-    if (ddRenormalised_)
+    if (diffusion_->renormalised())
     {
         sGx_.setSize(n);
         sGy_.setSize(n);
@@ -666,69 +574,35 @@ void Foam::sphCloud::resizePairData(const label n)
 }
 
 
-void Foam::sphCloud::sortCellsByX(const label n)
-{
-    const labelList& pointCell = grid_.pointCell();
-
-    label k0 = 0;
-    while (k0 < n)
-    {
-        const label c = pointCell[order_[k0]];
-        label k1 = k0 + 1;
-        while (k1 < n && pointCell[order_[k1]] == c)
-        {
-            ++k1;
-        }
-        std::sort
-        (
-            order_.begin() + k0,
-            order_.begin() + k1,
-            [this](const label a, const label b)
-            {
-                const scalar xa = positions_[a].x();
-                const scalar xb = positions_[b].x();
-                return xa < xb || (xa == xb && a < b);
-            }
-        );
-        k0 = k1;
-    }
-}
-
-
 void Foam::sphCloud::permuteAll(const label n)
 {
-    permute(ids_, n);
-    permute(positions_, n);
-    permute(U_, n);
-    permute(rho_, n);
-    permute(p_, n);
-    permute(mass_, n);
-    permute(eps_, n);
-    permute(fInt_, n);
+    const labelList& order = cells_.order();
+    const bool par = parallel();
+
+    permuteList(ids_, order, n, 1, par);
+    permuteList(positions_, order, n, 1, par);
+    permuteList(U_, order, n, 1, par);
+    permuteList(rho_, order, n, 1, par);
+    permuteList(p_, order, n, 1, par);
+    permuteList(mass_, order, n, 1, par);
+    permuteList(eps_, order, n, 1, par);
+    permuteList(fInt_, order, n, 1, par);
     if (gradEps_.size())
     {
-        permute(gradEps_, n);
+        permuteList(gradEps_, order, n, 1, par);
     }
-    permute(dUdt_, n);
-    permute(drhodt_, n);
-    permute(dxsph_, n);
-    permute(dxsphNew_, n);
-    permute(wallClear_, n);
-    if (wallCacheState_.size())
-    {
-        const label nW = walls_.size();
-        permute(wallCacheState_, n);
-        permute(wallCacheEnd_, n, nW);
-        permute(wallCacheFaces_, n, wallCacheCapacity);
-        permute(wallCacheRef_, n, nW);
-    }
+    permuteList(dUdt_, order, n, 1, par);
+    permuteList(drhodt_, order, n, 1, par);
+    permuteList(dxsph_, order, n, 1, par);
+    permuteList(dxsphNew_, order, n, 1, par);
+    wallModel_->permute(order, n, par);
     if (gradRho_.size())
     {
-        permute(gradRho_, n);
+        permuteList(gradRho_, order, n, 1, par);
     }
     if (invMoments_.size())
     {
-        permute(invMoments_, n);
+        permuteList(invMoments_, order, n, 1, par);
     }
 }
 
@@ -737,11 +611,9 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
 {
     const label n0 = size();
 
-    // New order of the particles (rebuilds are rare next to steps)
-    order_.setSize(n0);
-
-    grid_.build(positions_);
-    const labelList& sorted = grid_.sortedIndices();
+    // New order of the particles: cell order, less those that leave
+    const labelList& sorted = cells_.bin(positions_);
+    labelList& order = cells_.order();
 
     label n = 0;
     if (removeOutside)
@@ -772,7 +644,7 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
             }
             else
             {
-                order_[n++] = i;
+                order[n++] = i;
             }
         }
         if (nOut)
@@ -787,12 +659,12 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
     {
         for (label k = 0; k < n0; ++k)
         {
-            order_[k] = sorted[k];
+            order[k] = sorted[k];
         }
         n = n0;
     }
 
-    sortCellsByX(n);
+    cells_.sortByX(positions_, n);
     permuteAll(n);
 
     if (n < n0)
@@ -802,70 +674,13 @@ void Foam::sphCloud::rebuild(const bool removeOutside)
         resizePairData(n);
     }
 
-    // Storage is now in cell order: the grid of the reordered points has
-    // sortedIndices() = identity, every row of cells is an index range.
-    // A removal can move the lower corner of the points, and with it the
-    // cells (or grow them, see cellLinkedList::build): then bin once more
-    // (the same points give the same grid)
-    grid_.build(positions_);
+    // A removal can move the cells: then bin and permute once more
+    if (cells_.rebin(positions_))
     {
-        const labelList& sorted2 = grid_.sortedIndices();
-        bool identity = true;
-        for (label k = 0; k < n && identity; ++k)
-        {
-            identity = sorted2[k] == k;
-        }
-        if (!identity)
-        {
-            for (label k = 0; k < n; ++k)
-            {
-                order_[k] = sorted2[k];
-            }
-            sortCellsByX(n);
-            permuteAll(n);
-            grid_.build(positions_);
-            ++timings_.nRegrids;
-        }
+        permuteAll(n);
+        ++timings_.nRegrids;
     }
-    binnedX_.setSize(n);
-    for (label k = 0; k < n; ++k)
-    {
-        binnedX_[k] = positions_[k].x();
-    }
-
-    if (n)
-    {
-        gridOrigin_ = positions_[0];
-        for (const point& p : positions_)
-        {
-            gridOrigin_ = min(gridOrigin_, p);
-        }
-
-        // The stencil of the pair loops relies on the grid's layout
-        // (origin at the lower corner of the points, x fastest)
-        const scalar gs = grid_.gridSize();
-        const labelVector& nc = grid_.nCells();
-        const point probe(gridOrigin_ + 0.5*gs*vector(1, 1, 1));
-        const label expect =
-            (nc.x() > 1 ? 1 : 0)
-          + (nc.y() > 1 ? nc.x() : 0)
-          + (nc.z() > 1 ? nc.x()*nc.y() : 0);
-        const point probe2
-        (
-            probe
-          + gs*vector(nc.x() > 1, nc.y() > 1, nc.z() > 1)
-        );
-        if (grid_.cellIndex(probe) != 0 || grid_.cellIndex(probe2) != expect)
-        {
-            FatalErrorInFunction
-                << "unexpected cellLinkedList layout: the fluid's stencil"
-                << " needs the grid origin at the lower corner of the points"
-                << abort(FatalError);
-        }
-    }
-
-    order_.clear();
-    maxDisp_ = 0;
+    cells_.finish(positions_);
     ++timings_.nRebuilds;
 }
 
@@ -883,81 +698,11 @@ Foam::label Foam::sphCloud::pairThreads() const
 }
 
 
-Foam::label Foam::sphCloud::setupPairWindows
-(
-    const scalar R,
-    const label nComp
-)
-{
-    const label n = size();
-    const label nT = pairThreads();
-
-    pairBegin_.setSize(nT + 1);
-    pairWindowEnd_.setSize(nT);
-    if (pairAcc_.size() < nT*maxPairComponents)
-    {
-        pairAcc_.setSize(nT*maxPairComponents);
-    }
-    for (label t = 0; t <= nT; ++t)
-    {
-        pairBegin_[t] = label((int64_t(n)*t)/nT);
-    }
-
-    // The pairs of thread t reach at most the cell of its last particle
-    // plus m cells in each direction (storage is in cell order, x fastest;
-    // binned positions are within maxDisp_ of the current ones)
-    const labelVector& nc = grid_.nCells();
-    const label nxy = nc.x()*nc.y();
-    const label nCells = nxy*nc.z();
-    const label m = label((R + maxDisp_)/grid_.gridSize()) + 1;
-    const labelList& pointCell = grid_.pointCell();
-    const labelList& cellStart = grid_.cellStart();
-    const bool binned = grid_.nPoints() == n && pointCell.size() >= n;
-
-    for (label t = 0; t < nT; ++t)
-    {
-        const label e = pairBegin_[t + 1];
-        label end = n;
-        if (binned && e > pairBegin_[t])
-        {
-            const label last = pointCell[e - 1] + m*(1 + nc.x() + nxy) + 1;
-            end = max(e, cellStart[min(last, nCells)]);
-        }
-        pairWindowEnd_[t] = end;
-
-        const label len = end - pairBegin_[t];
-        for (label c = 0; c < nComp; ++c)
-        {
-            scalarField& w = pairAcc_[t*maxPairComponents + c];
-            if (w.size() < len)
-            {
-                w.setSize(len);
-            }
-        }
-    }
-
-    #pragma omp parallel num_threads(nT) if(nT > 1)
-    for (label t = threadIndex(); t < nT; t += threadCount())
-    {
-        const label len = pairWindowEnd_[t] - pairBegin_[t];
-        for (label c = 0; c < nComp; ++c)
-        {
-            scalar* __restrict__ w = pairWindow(t, c);
-            for (label k = 0; k < len; ++k)
-            {
-                w[k] = 0;
-            }
-        }
-    }
-
-    return nT;
-}
-
-
 void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
 {
     const label n = size();
-    const bool diffusion = deltaSPH_ > 0;
+    const bool diffusion = diffusion_->delta() > 0;
+    const bool renormalised = diffusion_->renormalised();
 
     #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
@@ -992,7 +737,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
         else if (diffusion)
         {
             sRhoI_[i] = r/eps_[i];
-            if (ddRenormalised_)
+            if (renormalised)
             {
                 const vector& gr = gradRho_[i];
                 sGx_[i] = gr.x();
@@ -1008,7 +753,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
             svy_[i] = u.y() + d.y();
             svz_[i] = u.z() + d.z();
         }
-        if (forces && ddRenormalised_)
+        if (forces && renormalised)
         {
             // The force sweep takes the gradient of the new densities
             sRhoI_[i] = r/eps_[i];
@@ -1021,31 +766,8 @@ void Foam::sphCloud::calcDensityRates()
 {
     const double t0 = now();
     const double c0 = cpuNow();
-    const bool diffusion = deltaSPH_ > 0;
 
-    const bool grad = ddRenormalised_;
-
-    if (isA<sphKernels::cubicSpline>(*kernel_))
-    {
-        const auto& k = refCast<const sphKernels::cubicSpline>(*kernel_);
-        grad ? densitySweepOf<sphKernels::cubicSpline, true, true>(k)
-      : diffusion ? densitySweepOf<sphKernels::cubicSpline, true, false>(k)
-      : densitySweepOf<sphKernels::cubicSpline, false, false>(k);
-    }
-    else if (isA<sphKernels::wendlandC2>(*kernel_))
-    {
-        const auto& k = refCast<const sphKernels::wendlandC2>(*kernel_);
-        grad ? densitySweepOf<sphKernels::wendlandC2, true, true>(k)
-      : diffusion ? densitySweepOf<sphKernels::wendlandC2, true, false>(k)
-      : densitySweepOf<sphKernels::wendlandC2, false, false>(k);
-    }
-    else
-    {
-        // Any other kernel: through its virtual functions
-        grad ? densitySweepOf<sphKernel, true, true>(*kernel_)
-      : diffusion ? densitySweepOf<sphKernel, true, false>(*kernel_)
-      : densitySweepOf<sphKernel, false, false>(*kernel_);
-    }
+    (this->*sweeps_.density)();
 
     timings_.forces += now() - t0;
     timings_.cpuForces += cpuNow() - c0;
@@ -1057,22 +779,15 @@ void Foam::sphCloud::calcForces()
     const double t0 = now();
     const double c0 = cpuNow();
 
-    if (isA<sphKernels::cubicSpline>(*kernel_))
-    {
-        forceSweepOf(refCast<const sphKernels::cubicSpline>(*kernel_));
-    }
-    else if (isA<sphKernels::wendlandC2>(*kernel_))
-    {
-        forceSweepOf(refCast<const sphKernels::wendlandC2>(*kernel_));
-    }
-    else
-    {
-        forceSweepOf(*kernel_);
-    }
+    (this->*sweeps_.force)();
 
     const double t1 = now();
     timings_.cpuForces += cpuNow() - c0;
-    addWallForces();
+    wallModel_->addForces
+    (
+        positions_, sux_.data(), suy_.data(), suz_.data(), parallel(),
+        timings_.wallQueries, timings_.wallSearches
+    );
 
     timings_.forces += t1 - t0;
     timings_.walls += now() - t1;
@@ -1083,18 +798,7 @@ void Foam::sphCloud::reinitialiseDensity()
 {
     const double t0 = now();
 
-    if (isA<sphKernels::cubicSpline>(*kernel_))
-    {
-        shepardSweep(refCast<const sphKernels::cubicSpline>(*kernel_));
-    }
-    else if (isA<sphKernels::wendlandC2>(*kernel_))
-    {
-        shepardSweep(refCast<const sphKernels::wendlandC2>(*kernel_));
-    }
-    else
-    {
-        shepardSweep(*kernel_);
-    }
+    (this->*sweeps_.shepard)();
 
     const label n = size();
     #pragma omp parallel for schedule(static) if(parallel())
@@ -1105,224 +809,6 @@ void Foam::sphCloud::reinitialiseDensity()
 
     timings_.forces += now() - t0;
 }
-
-
-Foam::scalar Foam::sphCloud::wallDisplacement() const
-{
-    // Rigid motion: |U(x)| = |omega ^ x + U0| is convex in x, so its
-    // largest value over a wall is at a corner of the wall's box
-    scalar umax = 0;
-    for (const triSurfaceWall& w : walls_)
-    {
-        if (w.active() && w.moving())
-        {
-            const boundBox& bb = w.bounds();
-            const pointField corners(bb.points());
-            for (const point& corner : corners)
-            {
-                umax = max(umax, mag(w.velocity(corner)));
-            }
-        }
-    }
-    return 1.01*umax*time_.deltaTValue();
-}
-
-
-void Foam::sphCloud::addWallForces()
-{
-    if (walls_.empty())
-    {
-        return;
-    }
-
-    const label n = size();
-    const scalar r0 = wallForce_->range();
-    const scalar queryR = r0 + wallSkin_;
-
-    threadBuffers(contactBuffers_);
-
-    // Largest contact stiffness (sum over a particle's contacts, as the
-    // forces add): the wall's time-step bound, see wallDeltaT
-    scalar kMax = 0;
-    label nQueries = 0;
-    label nSearches = 0;
-
-    #pragma omp parallel if(parallel()) \
-        reduction(+:nQueries) reduction(+:nSearches)
-    {
-        label thread = 0;
-        #ifdef _OPENMP
-        thread = omp_get_thread_num();
-        #endif
-        DynamicList<wallContact>& contacts = contactBuffers_[thread];
-
-        #pragma omp for schedule(dynamic, 512) reduction(max:kMax)
-        for (label i = 0; i < n; ++i)
-        {
-            // Nothing within r0 can have come closer than the cleared
-            // distance minus what both have moved since (wallClear_)
-            if (wallClear_[i] > r0)
-            {
-                continue;
-            }
-
-            contacts.clear();
-            ++nQueries;
-            findWallContacts(i, queryR, contacts, nSearches);
-
-            scalar dMin = queryR;
-            for (const wallContact& c : contacts)
-            {
-                dMin = min(dMin, c.distance);
-            }
-            wallClear_[i] = dMin;
-            const vector f(wallForce_->force(contacts));
-            if (dMin < r0)
-            {
-                scalar k = 0;
-                for (const wallContact& c : contacts)
-                {
-                    k += wallForce_->stiffness(c.distance);
-                }
-                kMax = max(kMax, k);
-            }
-            sux_[i] += f.x();
-            suy_[i] += f.y();
-            suz_[i] += f.z();
-        }
-    }
-
-    wallStiffness_ = kMax;
-    timings_.wallQueries += nQueries;
-    timings_.wallSearches += nSearches;
-}
-
-
-void Foam::sphCloud::findWallContacts
-(
-    const label i,
-    const scalar radius,
-    DynamicList<wallContact>& contacts,
-    label& nSearches
-)
-{
-    const point& x = positions_[i];
-    const label nW = walls_.size();
-
-    // Per-thread work space of the octree searches
-    static thread_local DynamicList<label> faces;
-
-    if (wallCacheState_.size())
-    {
-        label& state = wallCacheState_[i];
-        label* end = wallCacheEnd_.begin() + i*nW;
-        point* ref = wallCacheRef_.begin() + i*nW;
-        label* cached = wallCacheFaces_.begin() + i*wallCacheCapacity;
-        const scalar skinSqr = sqr(wallCacheSkin_);
-
-        // Any triangle now within radius of the particle was within
-        // radius + skin of where it was cached, relative to each wall
-        bool valid = (state != 0);
-        for (label k = 0; valid && k < nW; ++k)
-        {
-            valid = magSqr(walls_[k].bodyPoint(x) - ref[k]) <= skinSqr;
-        }
-
-        if (!valid)
-        {
-            ++nSearches;
-            state = 1;
-            label m = 0;
-            for (label k = 0; k < nW; ++k)
-            {
-                ref[k] = walls_[k].bodyPoint(x);
-                faces.clear();
-                walls_[k].candidateFaces
-                (
-                    ref[k], radius + wallCacheSkin_, faces
-                );
-                if (m + faces.size() > wallCacheCapacity)
-                {
-                    // Too many (a corner of fine triangles): search
-                    // directly until the particle has moved on
-                    state = 2;
-                }
-                else if (state == 1)
-                {
-                    std::sort(faces.begin(), faces.end());
-                    std::copy(faces.begin(), faces.end(), cached + m);
-                    m += faces.size();
-                }
-                end[k] = m;
-            }
-        }
-
-        if (state == 1)
-        {
-            label b = 0;
-            for (label k = 0; k < nW; ++k)
-            {
-                if (end[k] > b)
-                {
-                    walls_[k].findContacts
-                    (
-                        x, radius, k,
-                        SubList<label>
-                        (
-                            wallCacheFaces_,
-                            end[k] - b,
-                            i*wallCacheCapacity + b
-                        ),
-                        contacts
-                    );
-                }
-                b = end[k];
-            }
-            return;
-        }
-    }
-
-    // Search the octrees; the same triangle order as from the cache
-    ++nSearches;
-    for (label k = 0; k < nW; ++k)
-    {
-        faces.clear();
-        walls_[k].candidateFaces(walls_[k].bodyPoint(x), radius, faces);
-        std::sort(faces.begin(), faces.end());
-        walls_[k].findContacts(x, radius, k, faces, contacts);
-    }
-}
-
-
-bool Foam::sphCloud::keepOffWall(const label i, const point& x0)
-{
-    wallContact c;
-    if (!walls_.findCrossing(x0, positions_[i], c))
-    {
-        return false;
-    }
-
-    positions_[i] = x0;
-    const scalar un = (U_[i] - c.velocity) & c.normal;
-    if (un < 0)
-    {
-        U_[i] -= 2*un*c.normal;
-    }
-    // Query the walls at the next force evaluation
-    wallClear_[i] = 0;
-    return true;
-}
-
-
-Foam::scalar Foam::sphCloud::wallDeltaT() const
-{
-    return
-        wallStiffness_ > 0
-      ? wallCoeff_/std::sqrt(wallStiffness_)
-      : GREAT;
-}
-
-
 
 
 Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
@@ -1504,22 +990,15 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     xsphEps_(0),
     xsphContinuity_(false),
     eta2_(0),
-    deltaSPH_(0),
-    ddHydrostatic_(true),
-    ddRenormalised_(false),
-    renormalisationInterval_(1),
+    diffusion_(),
     sweepsSinceMoments_(-1),
     g_(Zero),
     kernel_(),
     eos_(dict_),
-    wallForce_(),
+    wallModel_(),
     cflCoeff_(0.2),
     viscousCoeff_(0.125),
     forceCoeff_(0.25),
-    wallCoeff_(0.5),
-    wallStiffness_(0),
-    nWallLimited_(0),
-    nWallCrossings_(0),
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
     reinitInterval_(0),
@@ -1534,23 +1013,15 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     profiling_(false),
     pressureFluidDensity_(true),
     initialFluidFractionPending_(false),
-    pairBegin_(),
-    pairWindowEnd_(),
-    pairAcc_(),
+    cells_(1, 0),
+    windows_(),
     minParallelSize_(8192),
-    grid_(1),
-    gridOrigin_(Zero),
-    maxDisp_(0),
-    skin_(0),
-    wallSkin_(0),
-    wallCacheSkin_(0),
     searchList_(),
     searchListValid_(false),
     nRemoved_(0),
     timings_(),
     baseMemory_(memoryKB("VmRSS")),
     vtk_(runTime, "fluid"),
-    contactBuffers_(),
     zones_(dict_, runTime),
     feeds_(),
     ledger_(),
@@ -1558,10 +1029,11 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     nextId_(0)
 {
     readParameters();
-    wallForce_ = sphWallForce::New
+    wallModel_.reset
     (
-        dict_.subOrEmptyDict("wallForce"), dx_, h_, sqr(eos_.maxVelocity())
+        new sphWallModel(dict_, walls_, dx_, h_, sqr(eos_.maxVelocity()))
     );
+    sweeps_ = selectSweeps();
 
     // Feeds (after readParameters: dx and gravity)
     {
@@ -1626,18 +1098,9 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
         << ", gamma " << eos_.gamma() << ", nu " << nu_ << ", g " << g_
         << nl
         << "    wall force ";
-    wallForce_->writeInfo(Info);
-    Info<< ", density diffusion "
-        << (
-               ddRenormalised_ ? "deltaSPH"
-             : deltaSPH_ > 0 ? "molteniColagrossi"
-             : "none"
-           );
-    if (ddRenormalised_ && renormalisationInterval_ > 1)
-    {
-        Info<< " (moments every " << renormalisationInterval_
-            << " force sweeps)";
-    }
+    wallModel_->force().writeInfo(Info);
+    Info<< ", density diffusion ";
+    diffusion_->writeInfo(Info);
     if (relaxTimeScale_ > 0)
     {
         Info<< ", density relaxation (time scale " << relaxTimeScale_
@@ -1701,9 +1164,13 @@ Foam::scalar Foam::sphCloud::meanNeighbours() const
     for (label i = 0; i < n; ++i)
     {
         const point& pi = positions_[i];
-        label rBegin[maxCellRanges], rEnd[maxCellRanges];
+        label rBegin[sortedCellList::maxRanges];
+        label rEnd[sortedCellList::maxRanges];
         const label nr =
-            cellRanges(pi, support + maxDisp_, 0, 0, rBegin, rEnd);
+            cells_.cellRanges
+            (
+                pi, support + cells_.maxDisplacement(), 0, 0, rBegin, rEnd
+            );
         label count = 0;
         for (label r = 0; r < nr; ++r)
         {
@@ -1744,10 +1211,7 @@ Foam::scalar Foam::sphCloud::maxDeltaT() const
     {
         dt = min(dt, viscousCoeff_*h_*h_/nu_);
     }
-    if (wallStiffness_ > 0)
-    {
-        dt = min(dt, wallDeltaT());
-    }
+    dt = min(dt, wallModel_->maxDeltaT());
     return dt;
 }
 
@@ -1756,7 +1220,7 @@ void Foam::sphCloud::updateRates()
 {
     // Rates of the current state: XSPH for the first drift, acceleration
     // for the first kick (the density rate is recomputed each step)
-    if (ddRenormalised_)
+    if (diffusion_->renormalised())
     {
         // The density gradient of this state, for the density sweep
         pack(0, true);
@@ -1887,7 +1351,7 @@ void Foam::sphCloud::injectFeed()
     }
 
     // Bin them in this step's rebuild
-    maxDisp_ = GREAT;
+    cells_.invalidate();
     searchListValid_ = false;
 }
 
@@ -1899,10 +1363,7 @@ void Foam::sphCloud::evolve()
     const scalar dt = time_.deltaTValue();
     const scalar dtHalf = 0.5*dt;
     const label n0 = size();
-    if (wallStiffness_ > 0 && dt >= (1 - 1e-9)*wallDeltaT())
-    {
-        ++nWallLimited_;
-    }
+    wallModel_->countStep(dt);
     searchListValid_ = false;
 
     // Half kick and half drift
@@ -1916,7 +1377,7 @@ void Foam::sphCloud::evolve()
     }
     const double c0 = cpuNow();
     checkStart();
-    const scalar wallDisp = wallDisplacement();
+    const scalar wallDisp = wallModel_->displacement(dt);
     scalar maxStep = 0;
     label nOutside = 0;
     label nCrossings = 0;
@@ -1932,10 +1393,7 @@ void Foam::sphCloud::evolve()
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);
-        wallClear_[i] -= magD + wallDisp;
-
-        // Only a particle that may have reached a wall can have crossed it
-        if (wallClear_[i] <= 0 && keepOffWall(i, x0))
+        if (wallModel_->drifted(i, magD + wallDisp, x0, positions_, U_))
         {
             d = Zero;
             ++nCrossings;
@@ -1949,7 +1407,7 @@ void Foam::sphCloud::evolve()
             ++nOutside;
         }
     }
-    maxDisp_ += maxStep;
+    cells_.addDisplacement(maxStep);
 
     // Remove zones: flag pass (parallel); the flagged particles leave in
     // the rebuild below, booked in serial
@@ -1958,7 +1416,7 @@ void Foam::sphCloud::evolve()
     // Neighbour search: rebuild when particles moved beyond the skin or
     // left the domain
     const double t1 = now();
-    if (nOutside || nFlagged || maxDisp_ > skin_)
+    if (nOutside || nFlagged || cells_.needsRebuild())
     {
         rebuild(nOutside > 0 || nFlagged > 0);
     }
@@ -1984,9 +1442,7 @@ void Foam::sphCloud::evolve()
 
         const scalar magD = mag(d);
         maxStep = max(maxStep, magD);
-        wallClear_[i] -= magD;
-
-        if (wallClear_[i] <= 0 && keepOffWall(i, x0))
+        if (wallModel_->drifted(i, magD, x0, positions_, U_))
         {
             d = Zero;
             ++nCrossings;
@@ -1996,8 +1452,8 @@ void Foam::sphCloud::evolve()
             driftEps(i, d);
         }
     }
-    maxDisp_ += maxStep;
-    nWallCrossings_ += nCrossings;
+    cells_.addDisplacement(maxStep);
+    wallModel_->countCrossings(nCrossings);
     const double t4 = now();
 
     // Optional Shepard filter of the density, on the new positions

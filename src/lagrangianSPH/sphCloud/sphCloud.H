@@ -267,11 +267,14 @@ SourceFiles
 #include "Switch.H"
 #include "Pair.H"
 #include "cellLinkedList.H"
+#include "sortedCellList.H"
+#include "pairWindows.H"
 #include "wallList.H"
 #include "vtkParticleWriter.H"
 #include "sphKernel.H"
 #include "taitEquationOfState.H"
-#include "sphWallForce.H"
+#include "sphWallModel.H"
+#include "densityDiffusion.H"
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
@@ -295,35 +298,6 @@ class sphCloud
     public regIOobject
 {
 public:
-
-    //- Most accumulators of a pair loop
-    static constexpr label maxPairComponents = 12;
-
-    //- Most index ranges of one particle's cell stencil: (2 R/gs + 2)^2
-    //  rows with gs >= 0.1 R (neighbourSearch/cellFactor), so 484 while
-    //  maxDisp_ stays below the skin (beyond: one range of all storage)
-    static constexpr label maxCellRanges = 512;
-
-    //- Doubles per SIMD vector of the pair loops (the library is built
-    //  with -march=native)
-    #if defined(__AVX512F__)
-    static constexpr label simdLanes = 8;
-    #elif defined(__AVX__)
-    static constexpr label simdLanes = 4;
-    #else
-    static constexpr label simdLanes = 2;
-    #endif
-
-    //- Wall triangles cached per particle (findWallContacts)
-    static constexpr label wallCacheCapacity = 32;
-
-    //- delta-SPH: the plain density gradient replaces the renormalised
-    //  one where the moment matrix M_a (the identity in the bulk) has a
-    //  trace below minRenormalisationTrace (3 in the bulk, 0.375 at a
-    //  corner) or 27 det M_a/tr(M_a)^3 (1 for M_a = c I, 0 for a flat
-    //  neighbourhood) below minRenormalisationIsotropy
-    static constexpr scalar minRenormalisationTrace = 0.3;
-    static constexpr scalar minRenormalisationIsotropy = 0.1;
 
     //- Wall-clock time split of evolve(), seconds
     struct timings
@@ -384,37 +358,11 @@ private:
             //- (delta h)^2 of the Morris viscosity
             scalar eta2_;
 
-            //- Molteni-Colagrossi coefficient (0 = off)
-            scalar deltaSPH_;
+            //- Density diffusion (run-time selectable)
+            autoPtr<densityDiffusion> diffusion_;
 
-            //- Diffuse only the departure from the hydrostatic density
-            //  (Fourtakas et al. 2019): the plain form drives a column at
-            //  rest towards uniform density
-            bool ddHydrostatic_;
-
-            //- Diffuse only the departure from the local linear density
-            //  field, by the renormalised density gradient (delta-SPH,
-            //  Antuono et al. 2010).  Molteni-Colagrossi's sum is not
-            //  consistent where the kernel is cut (free surface, walls
-            //  without wall particles): there a density gradient normal
-            //  to the cut, hydrostatic or dynamic, gives a net flux of
-            //  density out of the bulk into the surface layer.  The bulk
-            //  then holds its pressure at a closer spacing: in the drum
-            //  (quick mode) the pool's summation density rose to 1.7
-            //  rho0 in 14 s while rho stayed at rho0
-            bool ddRenormalised_;
-
-            //- delta-SPH: force sweeps between two sums of the moment
-            //  matrix M_a (1: every sweep, Antuono et al.).  M_a depends
-            //  on the positions only and changes by the neighbours'
-            //  relative displacement over h: a few 1e-3 per step.  Its
-            //  six pair sums are half the cost of the renormalised
-            //  gradient.  Summed afresh at the first sweep of a run, the
-            //  first after each write time and after particles were
-            //  added, so that a restart repeats the run
-            label renormalisationInterval_;
-
-            //- Force sweeps since the last sum of M_a (-1: due)
+            //- Force sweeps since the last sum of M_a (-1: due;
+            //  densityDiffusion deltaSPH)
             label sweepsSinceMoments_;
 
             //- Gravity
@@ -426,24 +374,13 @@ private:
             //- Equation of state
             taitEquationOfState eos_;
 
-            //- Wall force (run-time selectable)
-            autoPtr<sphWallForce> wallForce_;
+            //- Walls: force, time-step bound, drifts through a wall
+            autoPtr<sphWallModel> wallModel_;
 
             //- Time-step coefficients
             scalar cflCoeff_;
             scalar viscousCoeff_;
             scalar forceCoeff_;
-            scalar wallCoeff_;
-
-            //- Largest wall-contact stiffness -df/dr of the last force
-            //  evaluation (1/s^2)
-            scalar wallStiffness_;
-
-            //- Steps whose time step the wall bound set (reported)
-            label nWallLimited_;
-
-            //- Drifts through a wall undone by keepOffWall (reported)
-            label nWallCrossings_;
 
             //- Allowed range of rho/(eps rho0)
             scalar rhoRatioMin_;
@@ -537,25 +474,6 @@ private:
             //  arrays of the pair loop (newAcceleration)
             vectorField dxsphNew_;
 
-            //- Lower bound of the distance to the nearest wall (a cache
-            //  that spares most particles the wall query)
-            scalarField wallClear_;
-
-            //- The wall triangles near each particle, so that a particle
-            //  at a wall does not search the walls' octrees every step:
-            //  per particle, wallCacheCapacity triangle slots, wall by wall
-            //  in ascending order (wallCacheFaces_), the end of each
-            //  wall's run (wallCacheEnd_, nWalls per particle), the
-            //  particle's body-frame point of each wall when they were
-            //  found (wallCacheRef_, nWalls per particle) and the state
-            //  (wallCacheState_: 0 none, 1 cached, 2 too many triangles:
-            //  searched directly until it has moved)
-            labelList wallCacheState_;
-            labelList wallCacheEnd_;
-            labelList wallCacheFaces_;
-            List<point> wallCacheRef_;
-
-
         // Pair-loop data (unit-stride copies of the predicted state)
 
             scalarField sx_, sy_, sz_;
@@ -574,60 +492,33 @@ private:
             //- gradRho_ (delta-SPH only)
             scalarField sGx_, sGy_, sGz_;
 
-            //- Work list for reordering (during rebuilds only)
-            labelList order_;
 
+        // Neighbour search and pair loops
 
-        // Symmetric pair loops: each pair is evaluated once and both
-        // sides are updated; every thread adds into its own window of
-        // accumulators, [pairBegin_[t], pairWindowEnd_[t]), and the
-        // windows are summed in thread order
+            //- Storage in cell order, stencils of index ranges
+            sortedCellList cells_;
 
-            //- First particle of each thread (size nThreads + 1)
-            labelList pairBegin_;
-
-            //- End of each thread's window (the last index its pairs reach)
-            labelList pairWindowEnd_;
-
-            //- Windows, [thread*maxPairComponents + component]
-            List<scalarField> pairAcc_;
+            //- Thread windows of the symmetric pair loops
+            pairWindows windows_;
 
             //- Clouds smaller than this run the loops on one thread
             //  (OpenMP barriers cost more than they save)
             label minParallelSize_;
 
-
-        // Neighbour search
-
-            //- Grid of the pair loops (cells ~ h)
-            cellLinkedList grid_;
-
-            //- Lower corner of grid_
-            point gridOrigin_;
-
-            //- x of each particle when it was binned: storage is in cell
-            //  order and by x within a cell, so every row of cells is
-            //  sorted by it and cellRanges trims a row to its chord
-            scalarField binnedX_;
-
-            //- Bound on the displacement of any particle since the grid
-            //  was built
-            scalar maxDisp_;
-
-            //- Rebuild when maxDisp_ exceeds skin_
-            scalar skin_;
-
-            //- Extra range of the wall queries
-            scalar wallSkin_;
-
-            //- Body-frame movement allowed to a particle since its wall
-            //  triangles were cached (0: no cache)
-            scalar wallCacheSkin_;
-
             //- Cell list of support-sized cells on the current positions,
             //  for the coupling's cross queries (built on demand)
             mutable autoPtr<cellLinkedList> searchList_;
             mutable bool searchListValid_;
+
+            //- The pair sweeps compiled for the kernel and the density
+            //  diffusion of this run (sphCloudSweeps.C)
+            struct sweepFunctions
+            {
+                void (sphCloud::*density)();
+                void (sphCloud::*force)();
+                void (sphCloud::*shepard)();
+            };
+            sweepFunctions sweeps_;
 
 
         // Statistics and output
@@ -644,8 +535,6 @@ private:
             //- VTK writer
             mutable vtkParticleWriter vtk_;
 
-            //- Per-thread wall-contact buffers
-            mutable List<DynamicList<wallContact>> contactBuffers_;
 
 
         // Feed and removal
@@ -687,11 +576,7 @@ private:
         //  reorder storage into cell order and rebuild the grid
         void rebuild(const bool removeOutside);
 
-        //- Sort order_[0..n), in cell order of grid_, by x within each
-        //  cell (then by index: a deterministic order)
-        void sortCellsByX(const label n);
-
-        //- Permute every per-particle field by order_[0..n)
+        //- Permute every per-particle field by the order of cells_
         void permuteAll(const label n);
 
         //- Acceleration of the last force sweep (before the kick that
@@ -709,69 +594,6 @@ private:
 
         //- Threads for the pair loops: one below minParallelSize_
         label pairThreads() const;
-
-        //- Partition the particles over the threads for a pair loop of
-        //  search radius R and zero nComp accumulators of each window;
-        //  returns the number of threads
-        label setupPairWindows(const scalar R, const label nComp);
-
-        //- Component c of thread t's window, indexed by particle minus
-        //  pairBegin_[t]
-        inline scalar* pairWindow(const label t, const label c);
-
-        //- Sum over the nT windows of component c at particle i
-        inline scalar pairSum(const label nT, const label c, const label i)
-            const;
-
-        //- OpenMP thread number and team size (0 and 1 without OpenMP)
-        static inline label threadIndex();
-        static inline label threadCount();
-
-        //- The index ranges [begin[r], end[r]) of grid cells that may
-        //  hold a particle within R of p (binned positions are at most
-        //  maxDisp_ from the current ones; R includes it), skipping the
-        //  rows of cells (j, k) before firstRow = j + ny k and the
-        //  indices before firstIndex; returns their number (at most
-        //  maxCellRanges).  The ranges are widened to whole SIMD vectors
-        //  (simdLanes) with particles beyond R where the cells allow.
-        //  The pair loops run over them in the sweep itself, not in a
-        //  lambda: through a lambda's references gcc must assume that the
-        //  stores to the accumulators change the operands, and it leaves
-        //  the loop scalar for AVX2
-        inline label cellRanges
-        (
-            const point& p,
-            const scalar R,
-            const label firstRow,
-            const label firstIndex,
-            label* __restrict__ begin,
-            label* __restrict__ end
-        ) const;
-
-        //- The ranges of cellRanges from the row of particle i's cell
-        //  on, clipped to the indices after i, the empty ones left out:
-        //  the partners of i in a loop that takes each pair once
-        inline label partnerRanges
-        (
-            const label i,
-            const point& p,
-            const scalar R,
-            label* __restrict__ begin,
-            label* __restrict__ end
-        ) const;
-
-        //- First row of cells that can hold a partner after particle i
-        //  in storage order: the row of its binned cell (storage is in
-        //  cell order); 0 if the grid does not match the particles
-        inline label firstPartnerRow(const label i) const;
-
-        //- Permute (and shrink) a field by order_[0..n)
-        template<class Type>
-        void permute(List<Type>& f, const label n);
-
-        //- permute for stride entries per particle
-        template<class Type>
-        void permute(List<Type>& f, const label n, const label stride);
 
         //- Fill the pair-loop arrays: positions, the velocity U +
         //  dtPredict dUdt, the density (and for the force sweep the
@@ -793,76 +615,40 @@ private:
             }
         }
 
-        //- Continuity and XSPH sweep: drhodt_ and dxsphNew_
-        template
-        <
-            class Kernel,
-            bool DensityDiffusion,
-            bool RenormalisedGradient,
-            bool Relaxation
-        >
+        //- Continuity and XSPH sweep: drhodt_ and dxsphNew_, with the
+        //  density diffusion's pair term (densityDiffusion::pairTerm)
+        template<class Kernel, class Diffusion, bool Relaxation>
         void densitySweep(const Kernel& kernel);
 
         //- densitySweep with or without the density relaxation
-        template<class Kernel, bool DensityDiffusion, bool RenormalisedGradient>
-        void densitySweepOf(const Kernel& kernel);
+        template<class Kernel, class Diffusion>
+        void densitySweepOf();
 
         //- Pressure and viscous sweep: the new acceleration (with gravity
-        //  and fInt) into sux_, suy_, suz_ (see newAcceleration)
-        //- With RenormalisedGradient also the renormalised gradient of
+        //  and fInt) into sux_, suy_, suz_ (see newAcceleration); with
+        //  RenormalisedGradient also the renormalised gradient of
         //  rhoBar/eps into gradRho_, with SumMoments after summing M_a
         //  afresh (else with invMoments_ of the last sum)
         template<class Kernel, bool RenormalisedGradient, bool SumMoments>
         void forceSweep(const Kernel& kernel);
 
-        //- Force sweep of the kernel's type
-        template<class Kernel>
-        void forceSweepOf(const Kernel& kernel);
+        //- Force sweep for the kernel and the density diffusion
+        template<class Kernel, class Diffusion>
+        void forceSweepOf();
 
         //- Shepard-filtered density sum m W/sum V W into drhodt_
         template<class Kernel>
-        void shepardSweep(const Kernel& kernel);
+        void shepardSweep();
+
+        //- The sweeps compiled for this run's kernel and diffusion
+        sweepFunctions selectSweeps() const;
 
         //- Re-initialise the density with the Shepard filter
         void reinitialiseDensity();
 
-        //- Dispatch a sweep on the kernel type
+        //- The pair sweeps with their timings
         void calcDensityRates();
         void calcForces();
-
-        //- Add the Monaghan wall forces to the new acceleration
-        void addWallForces();
-
-        //- Append the wall contacts of particle i within radius, wall by
-        //  wall and triangle by triangle in ascending order: from its
-        //  cached triangles while it has moved less than wallCacheSkin_
-        //  relative to every wall since they were found (a superset of
-        //  those within radius, so the contacts are exactly those of a
-        //  search), else from the walls' octrees (caching the triangles
-        //  within radius + wallCacheSkin_).  Thread-safe per particle.
-        //  Counts the octree searches in nSearches.
-        void findWallContacts
-        (
-            const label i,
-            const scalar radius,
-            DynamicList<wallContact>& contacts,
-            label& nSearches
-        );
-
-        //- Time-step bound of the stiffest wall contact,
-        //  wall/sqrt(-df/dr), GREAT without one
-        scalar wallDeltaT() const;
-
-        //- Bound on the displacement of the moving walls in this step
-        scalar wallDisplacement() const;
-
-        //- Particle i drifted from x0 to its position: if that crossed a
-        //  wall (a step longer than the wall force's reach, which only a
-        //  non-physically fast particle takes), put it back at x0 with its
-        //  velocity relative to the wall reflected (elastic, as the
-        //  repulsive force would have been).  Thread-safe per particle.
-        //  \return whether it was put back
-        bool keepOffWall(const label i, const point& x0);
 
         //- Index of the first particle with a bad state, -1 if none
         label findBadParticle(const scalar dtHalf) const;
@@ -1107,10 +893,6 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #include "sphCloudI.H"
-
-#ifdef NoRepository
-    #include "sphCloudTemplates.C"
-#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

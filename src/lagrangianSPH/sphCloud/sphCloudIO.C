@@ -182,14 +182,14 @@ bool Foam::sphCloud::readRestart()
         readField(time_, name(), "dUdt", dUdt_, false)
      && readField(time_, name(), "drhodt", drhodt_, false)
      && readField(time_, name(), "dxsph", dxsph_, false)
-     && (!ddRenormalised_ || readField(time_, name(), "gradRho", gradRho_, false));
+     && (!diffusion_->renormalised() || readField(time_, name(), "gradRho", gradRho_, false));
 
     if
     (
         ids_.size() != n || mass_.size() != n || eps_.size() != n
      || (rates && (dUdt_.size() != n || drhodt_.size() != n
      || dxsph_.size() != n
-     || (ddRenormalised_ && gradRho_.size() != n)))
+     || (diffusion_->renormalised() && gradRho_.size() != n)))
     )
     {
         FatalErrorInFunction
@@ -223,7 +223,7 @@ void Foam::sphCloud::writeFields(const word& timeName) const
     writeField(time_, timeName, name(), "dUdt", dUdt_);
     writeField(time_, timeName, name(), "drhodt", drhodt_);
     writeField(time_, timeName, name(), "dxsph", dxsph_);
-    if (ddRenormalised_)
+    if (diffusion_->renormalised())
     {
         writeField(time_, timeName, name(), "gradRho", gradRho_);
     }
@@ -261,8 +261,9 @@ void Foam::sphCloud::report(Ostream& os) const
         << ", rho/(eps rho0) " << rMin << " .. " << rMax
         << ", deltaT " << time_.deltaTValue()
         << ", removed " << nRemoved_
-        << ", steps set by a wall contact " << nWallLimited_
-        << ", drifts through a wall undone " << nWallCrossings_ << endl;
+        << ", steps set by a wall contact " << wallModel_->nLimited()
+        << ", drifts through a wall undone " << wallModel_->nCrossings()
+        << endl;
 }
 
 

@@ -55,7 +55,7 @@ Description
     rows cost less than the extra candidates: on the bench (AVX2) 1.20-1.33
     times the particle-steps per second of cells of half the radius.  Each thread adds
     into its own window of accumulators (its particles and the partners
-    they reach, setupPairWindows); the windows are summed in thread order.
+    they reach, pairWindows); the windows are summed in thread order.
     So a run is deterministic for a given thread count, and runs on
     different thread counts differ at round-off only (the contributions
     of pairs across two threads' particles are added in another order).
@@ -77,78 +77,37 @@ Description
 #include "sphCloud.H"
 #include "sphPairTerms.H"
 #include "sphKernelQuotient.H"
+#include "deltaSPH.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-template<class Type>
-void Foam::sphCloud::permute(List<Type>& f, const label n)
+template<class Kernel, class Diffusion>
+void Foam::sphCloud::densitySweepOf()
 {
-    // Gather through a temporary (rebuilds are rare next to steps)
-    List<Type> tmp(n);
-
-    #pragma omp parallel for schedule(static) if(parallel())
-    for (label k = 0; k < n; ++k)
-    {
-        tmp[k] = f[order_[k]];
-    }
-    f.transfer(tmp);
-}
-
-
-template<class Type>
-void Foam::sphCloud::permute(List<Type>& f, const label n, const label stride)
-{
-    List<Type> tmp(n*stride);
-
-    #pragma omp parallel for schedule(static) if(parallel())
-    for (label k = 0; k < n; ++k)
-    {
-        const label from = order_[k]*stride;
-        for (label s = 0; s < stride; ++s)
-        {
-            tmp[k*stride + s] = f[from + s];
-        }
-    }
-    f.transfer(tmp);
-}
-
-
-template<class Kernel, bool DensityDiffusion, bool RenormalisedGradient>
-void Foam::sphCloud::densitySweepOf(const Kernel& kernel)
-{
+    const Kernel& kernel = refCast<const Kernel>(*kernel_);
     relaxTimeScale_ > 0
-  ? densitySweep<Kernel, DensityDiffusion, RenormalisedGradient, true>(kernel)
-  : densitySweep<Kernel, DensityDiffusion, RenormalisedGradient, false>
-    (
-        kernel
-    );
+  ? densitySweep<Kernel, Diffusion, true>(kernel)
+  : densitySweep<Kernel, Diffusion, false>(kernel);
 }
 
 
-template
-<
-    class Kernel,
-    bool DensityDiffusion,
-    bool RenormalisedGradient,
-    bool Relaxation
->
+template<class Kernel, class Diffusion, bool Relaxation>
 void Foam::sphCloud::densitySweep(const Kernel& kernel)
 {
     using namespace sphPairTerms;
+    constexpr bool DensityDiffusion = Diffusion::active;
+    constexpr bool RenormalisedGradient = Diffusion::renormalised;
 
     const label n = size();
-    const scalar R = kernel.support() + maxDisp_;
+    const scalar R = kernel.support() + cells_.maxDisplacement();
 
     const scalar xsphEps = xsphEps_;
-    const scalar ddCoeff = 2*deltaSPH_*h_*eos_.c();
+    const scalar ddCoeff = 2*diffusion_->delta()*h_*eos_.c();
     const scalar eta2 = eta2_;
 
-    // Hydrostatic density difference rho0 g.r_ab/c^2 (Fourtakas et al.
-    // 2019), taken out of the diffused difference when asked for
-    const vector hydro
-    (
-        ddHydrostatic_ ? eos_.rho0()*g_/sqr(eos_.c()) : vector::zero
-    );
+    // A linear density field taken out of the diffused difference (the
+    // hydrostatic one rho0 g.r_ab/c^2 of Fourtakas et al. 2019)
+    const vector hydro(diffusion_->linearField(eos_.rho0(), g_, eos_.c()));
     const scalar hx = hydro.x();
     const scalar hy = hydro.y();
     const scalar hz = hydro.z();
@@ -178,25 +137,31 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     // (, relaxation: sum_b m_b W_ab, sum_b m_b (r_b - r_a) W_ab)
     const label cRelax = DensityDiffusion ? 6 : 5;
     const label nComp = Relaxation ? cRelax + 4 : cRelax;
-    const label nT = setupPairWindows(R, nComp);
+    const label nT = windows_.setup(n, pairThreads(), cells_, R, nComp);
 
     #pragma omp parallel num_threads(nT) if(nT > 1)
-    for (label t = threadIndex(); t < nT; t += threadCount())
+    for
+    (
+        label t = pairWindows::threadIndex();
+        t < nT;
+        t += pairWindows::threadCount()
+    )
     {
-        const label off = pairBegin_[t];
-        label rBegin[maxCellRanges], rEnd[maxCellRanges];
-        scalar* __restrict__ aR = pairWindow(t, 0);
-        scalar* __restrict__ aVx = pairWindow(t, 1);
-        scalar* __restrict__ aVy = pairWindow(t, 2);
-        scalar* __restrict__ aVz = pairWindow(t, 3);
-        scalar* __restrict__ aS = pairWindow(t, 4);
-        scalar* __restrict__ aD = DensityDiffusion ? pairWindow(t, 5) : aR;
-        scalar* __restrict__ aW = Relaxation ? pairWindow(t, cRelax) : aR;
-        scalar* __restrict__ aCx = Relaxation ? pairWindow(t, cRelax + 1) : aR;
-        scalar* __restrict__ aCy = Relaxation ? pairWindow(t, cRelax + 2) : aR;
-        scalar* __restrict__ aCz = Relaxation ? pairWindow(t, cRelax + 3) : aR;
+        const label off = windows_.begin(t);
+        label rBegin[sortedCellList::maxRanges];
+        label rEnd[sortedCellList::maxRanges];
+        scalar* __restrict__ aR = windows_.window(t, 0);
+        scalar* __restrict__ aVx = windows_.window(t, 1);
+        scalar* __restrict__ aVy = windows_.window(t, 2);
+        scalar* __restrict__ aVz = windows_.window(t, 3);
+        scalar* __restrict__ aS = windows_.window(t, 4);
+        scalar* __restrict__ aD = DensityDiffusion ? windows_.window(t, 5) : aR;
+        scalar* __restrict__ aW = Relaxation ? windows_.window(t, cRelax) : aR;
+        scalar* __restrict__ aCx = Relaxation ? windows_.window(t, cRelax + 1) : aR;
+        scalar* __restrict__ aCy = Relaxation ? windows_.window(t, cRelax + 2) : aR;
+        scalar* __restrict__ aCz = Relaxation ? windows_.window(t, cRelax + 3) : aR;
 
-        for (label i = off; i < pairBegin_[t + 1]; ++i)
+        for (label i = off; i < windows_.begin(t + 1); ++i)
         {
             const scalar xi = x[i];
             const scalar yi = y[i];
@@ -221,7 +186,10 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 
             // Each pair once: the partners after i in storage order
             const label nr =
-                partnerRanges(i, point(xi, yi, zi), R, rBegin, rEnd);
+                cells_.partnerRanges
+                (
+                    i, point(xi, yi, zi), R, rBegin, rEnd
+                );
             for (label r = 0; r < nr; ++r)
             {
                 const label b = rBegin[r];
@@ -298,16 +266,11 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
                         // psi_ab = 2 (rho_b - rho_a) r_ba/r^2
                         // - (<grad rho>_a + <grad rho>_b))
                         const scalar dRho =
-                            RenormalisedGradient
-                          ? rhoIi - rhoI[j]
-                          - 0.5
-                           *(
-                                (gxi + gx[j])*dx
-                              + (gyi + gy[j])*dy
-                              + (gzi + gz[j])*dz
-                            )
-                          : rhoIi - rhoI[j]
-                          - (hx*dx + hy*dy + hz*dz);
+                            Diffusion::departure
+                            (
+                                rhoIi - rhoI[j], dx, dy, dz, hx, hy, hz,
+                                gxi + gx[j], gyi + gy[j], gzi + gz[j]
+                            );
                         const scalar dc = dRho*diffusion(f, r2, invR2Eta2);
                         lD += mj*invRho[j]*dc;
                         aD[j - off] -= vi*dc;
@@ -380,12 +343,12 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
         // bound the drift is the convex combination (1 - e) u_a + e u_mean
         // there; in the bulk S_a < 1 (0.855 on a lattice at h = 1.3 dx) and
         // this is the paper's XSPH
-        const scalar bound = max(pairSum(nT, 4, i), scalar(1));
+        const scalar bound = max(windows_.sum(nT, 4, i), scalar(1));
         dxsphNew_[i] =
             (xsphEps/bound)
-           *vector(pairSum(nT, 1, i), pairSum(nT, 2, i), pairSum(nT, 3, i));
+           *vector(windows_.sum(nT, 1, i), windows_.sum(nT, 2, i), windows_.sum(nT, 3, i));
 
-        scalar sumR = pairSum(nT, 0, i);
+        scalar sumR = windows_.sum(nT, 0, i);
         if (pressureFluidDensity_)
         {
             // eps_a sum_b m_b/eps_b u_ab . grad W + rho_a dr_a/dt . grad eps_a:
@@ -403,7 +366,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
         }
         drhodt_[i] =
             DensityDiffusion
-          ? sumR + ddCoeff*eps_[i]*pairSum(nT, 5, i)
+          ? sumR + ddCoeff*eps_[i]*windows_.sum(nT, 5, i)
           : sumR;
 
         if (Relaxation)
@@ -417,15 +380,15 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             // grains are (the fluid particles in a bed keep no spacing
             // that eps would set), nor for particles with almost no
             // neighbours (a drop, a splash)
-            const scalar sw = pairSum(nT, cRelax, i) + mass_[i]*w0;
+            const scalar sw = windows_.sum(nT, cRelax, i) + mass_[i]*w0;
             const scalar offset =
                 mag
                 (
                     vector
                     (
-                        pairSum(nT, cRelax + 1, i),
-                        pairSum(nT, cRelax + 2, i),
-                        pairSum(nT, cRelax + 3, i)
+                        windows_.sum(nT, cRelax + 1, i),
+                        windows_.sum(nT, cRelax + 2, i),
+                        windows_.sum(nT, cRelax + 3, i)
                     )
                 )/(h_*sw);
             const scalar numberRatio = sw*dx3/(latticeKernelSum_*mass_[i]);
@@ -449,19 +412,20 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 }
 
 
-template<class Kernel>
-void Foam::sphCloud::forceSweepOf(const Kernel& kernel)
+template<class Kernel, class Diffusion>
+void Foam::sphCloud::forceSweepOf()
 {
-    if (!ddRenormalised_)
+    const Kernel& kernel = refCast<const Kernel>(*kernel_);
+    if (!Diffusion::renormalised)
     {
         forceSweep<Kernel, false, false>(kernel);
         return;
     }
 
-    // M_a due: see renormalisationInterval_
+    // M_a due: see deltaSPH's renormalisationInterval
     const bool moments =
         sweepsSinceMoments_ < 0
-     || sweepsSinceMoments_ + 1 >= renormalisationInterval_
+     || sweepsSinceMoments_ + 1 >= diffusion_->renormalisationInterval()
      || invMoments_.size() != size();
     sweepsSinceMoments_ = moments ? 0 : sweepsSinceMoments_ + 1;
 
@@ -477,7 +441,7 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     using namespace sphPairTerms;
 
     const label n = size();
-    const scalar R = kernel.support() + maxDisp_;
+    const scalar R = kernel.support() + cells_.maxDisplacement();
 
     const scalar nu = nu_;
     const scalar eta2 = eta2_;
@@ -501,27 +465,37 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     // moments M_a = sum_b V_b (r_b - r_a) grad_a W_ab xx xy xz yy yz zz,
     // the identity in the bulk)
     const label nT =
-        setupPairWindows(R, SumMoments ? 12 : RenormalisedGradient ? 6 : 3);
+        windows_.setup
+        (
+            n, pairThreads(), cells_, R,
+            SumMoments ? 12 : RenormalisedGradient ? 6 : 3
+        );
 
     #pragma omp parallel num_threads(nT) if(nT > 1)
-    for (label t = threadIndex(); t < nT; t += threadCount())
+    for
+    (
+        label t = pairWindows::threadIndex();
+        t < nT;
+        t += pairWindows::threadCount()
+    )
     {
-        const label off = pairBegin_[t];
-        label rBegin[maxCellRanges], rEnd[maxCellRanges];
-        scalar* __restrict__ aX = pairWindow(t, 0);
-        scalar* __restrict__ aY = pairWindow(t, 1);
-        scalar* __restrict__ aZ = pairWindow(t, 2);
-        scalar* __restrict__ aGx = RenormalisedGradient ? pairWindow(t, 3) : aX;
-        scalar* __restrict__ aGy = RenormalisedGradient ? pairWindow(t, 4) : aX;
-        scalar* __restrict__ aGz = RenormalisedGradient ? pairWindow(t, 5) : aX;
-        scalar* __restrict__ aMxx = SumMoments ? pairWindow(t, 6) : aX;
-        scalar* __restrict__ aMxy = SumMoments ? pairWindow(t, 7) : aX;
-        scalar* __restrict__ aMxz = SumMoments ? pairWindow(t, 8) : aX;
-        scalar* __restrict__ aMyy = SumMoments ? pairWindow(t, 9) : aX;
-        scalar* __restrict__ aMyz = SumMoments ? pairWindow(t, 10) : aX;
-        scalar* __restrict__ aMzz = SumMoments ? pairWindow(t, 11) : aX;
+        const label off = windows_.begin(t);
+        label rBegin[sortedCellList::maxRanges];
+        label rEnd[sortedCellList::maxRanges];
+        scalar* __restrict__ aX = windows_.window(t, 0);
+        scalar* __restrict__ aY = windows_.window(t, 1);
+        scalar* __restrict__ aZ = windows_.window(t, 2);
+        scalar* __restrict__ aGx = RenormalisedGradient ? windows_.window(t, 3) : aX;
+        scalar* __restrict__ aGy = RenormalisedGradient ? windows_.window(t, 4) : aX;
+        scalar* __restrict__ aGz = RenormalisedGradient ? windows_.window(t, 5) : aX;
+        scalar* __restrict__ aMxx = SumMoments ? windows_.window(t, 6) : aX;
+        scalar* __restrict__ aMxy = SumMoments ? windows_.window(t, 7) : aX;
+        scalar* __restrict__ aMxz = SumMoments ? windows_.window(t, 8) : aX;
+        scalar* __restrict__ aMyy = SumMoments ? windows_.window(t, 9) : aX;
+        scalar* __restrict__ aMyz = SumMoments ? windows_.window(t, 10) : aX;
+        scalar* __restrict__ aMzz = SumMoments ? windows_.window(t, 11) : aX;
 
-        for (label i = off; i < pairBegin_[t + 1]; ++i)
+        for (label i = off; i < windows_.begin(t + 1); ++i)
         {
             const scalar xi = x[i];
             const scalar yi = y[i];
@@ -542,7 +516,10 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
 
             // Each pair once: the partners after i in storage order
             const label nr =
-                partnerRanges(i, point(xi, yi, zi), R, rBegin, rEnd);
+                cells_.partnerRanges
+                (
+                    i, point(xi, yi, zi), R, rBegin, rEnd
+                );
             for (label r = 0; r < nr; ++r)
             {
                 const label b = rBegin[r];
@@ -674,9 +651,9 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
     for (label i = 0; i < n; ++i)
     {
         const vector a(fInt_[i]/mass_[i]);
-        sux_[i] = pairSum(nT, 0, i) + g.x() + a.x();
-        suy_[i] = pairSum(nT, 1, i) + g.y() + a.y();
-        suz_[i] = pairSum(nT, 2, i) + g.z() + a.z();
+        sux_[i] = windows_.sum(nT, 0, i) + g.x() + a.x();
+        suy_[i] = windows_.sum(nT, 1, i) + g.y() + a.y();
+        suz_[i] = windows_.sum(nT, 2, i) + g.z() + a.z();
 
         if (RenormalisedGradient)
         {
@@ -688,21 +665,21 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
             // there the plain sum G_a is used
             const vector G
             (
-                pairSum(nT, 3, i), pairSum(nT, 4, i), pairSum(nT, 5, i)
+                windows_.sum(nT, 3, i), windows_.sum(nT, 4, i), windows_.sum(nT, 5, i)
             );
             if (SumMoments)
             {
                 const symmTensor M
                 (
-                    pairSum(nT, 6, i), pairSum(nT, 7, i), pairSum(nT, 8, i),
-                    pairSum(nT, 9, i), pairSum(nT, 10, i),
-                    pairSum(nT, 11, i)
+                    windows_.sum(nT, 6, i), windows_.sum(nT, 7, i), windows_.sum(nT, 8, i),
+                    windows_.sum(nT, 9, i), windows_.sum(nT, 10, i),
+                    windows_.sum(nT, 11, i)
                 );
                 const scalar trM = tr(M);
                 const scalar d = det(M);
                 const bool invertible =
-                    trM > minRenormalisationTrace
-                 && 27*d > minRenormalisationIsotropy*pow3(trM);
+                    trM > deltaSPH::minRenormalisationTrace
+                 && 27*d > deltaSPH::minRenormalisationIsotropy*pow3(trM);
                 const symmTensor invM =
                     invertible ? inv(M, d) : symmTensor::I;
                 if (invMoments_.size())
@@ -721,10 +698,11 @@ void Foam::sphCloud::forceSweep(const Kernel& kernel)
 
 
 template<class Kernel>
-void Foam::sphCloud::shepardSweep(const Kernel& kernel)
+void Foam::sphCloud::shepardSweep()
 {
+    const Kernel& kernel = refCast<const Kernel>(*kernel_);
     const label n = size();
-    const scalar R = kernel.support() + maxDisp_;
+    const scalar R = kernel.support() + cells_.maxDisplacement();
 
     const scalar* __restrict__ x = sx_.cdata();
     const scalar* __restrict__ y = sy_.cdata();
@@ -741,9 +719,10 @@ void Foam::sphCloud::shepardSweep(const Kernel& kernel)
 
         scalar sumM = 0, sumV = 0;
 
-        label rBegin[maxCellRanges], rEnd[maxCellRanges];
+        label rBegin[sortedCellList::maxRanges];
+        label rEnd[sortedCellList::maxRanges];
         const label nr =
-            cellRanges(point(xi, yi, zi), R, 0, 0, rBegin, rEnd);
+            cells_.cellRanges(point(xi, yi, zi), R, 0, 0, rBegin, rEnd);
         for (label r = 0; r < nr; ++r)
         {
             const label e = rEnd[r];
