@@ -133,49 +133,8 @@ void Foam::sphCloud::readParameters()
 
     kernel_ = sphKernel::New(dict, h_);
 
-    // Pressure term (see the header)
-    {
-        const word form
-        (
-            dict.lookupOrDefault<word>("pressureGradient", "fluidDensity")
-        );
-        if (form == "fluidDensity")
-        {
-            pressureFluidDensity_ = true;
-        }
-        else if (form == "superficialDensity")
-        {
-            pressureFluidDensity_ = false;
-        }
-        else
-        {
-            FatalIOErrorInFunction(dict)
-                << "unknown pressureGradient " << form
-                << ", valid forms: (fluidDensity superficialDensity)"
-                << exit(FatalIOError);
-        }
-    }
-
+    pressureGradient_ = pressureGradient::New(dict);
     diffusion_ = densityDiffusion::New(dict);
-
-    // Time-step criteria
-    {
-        const dictionary tsDict(dict.subOrEmptyDict("timeStep"));
-        checkKeywords
-        (
-            tsDict, "timeStep", wordList({"CFL", "viscous", "force", "wall"})
-        );
-        cflCoeff_ = tsDict.lookupOrDefault<scalar>("CFL", 0.2);
-        viscousCoeff_ = tsDict.lookupOrDefault<scalar>("viscous", 0.125);
-        forceCoeff_ = tsDict.lookupOrDefault<scalar>("force", 0.25);
-        if (!(cflCoeff_ > 0) || !(viscousCoeff_ > 0) || !(forceCoeff_ > 0))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entries 'timeStep/CFL', 'viscous' and 'force'"
-                << " must be > 0, got " << cflCoeff_ << ", " << viscousCoeff_
-                << ", " << forceCoeff_ << exit(FatalIOError);
-        }
-    }
 
     // Neighbour search
     scalar cellFactor = 1;
@@ -245,68 +204,7 @@ void Foam::sphCloud::readParameters()
             << reinitInterval_ << exit(FatalIOError);
     }
 
-    // Relaxation towards the summation density: off unless asked for
-    if (dict.found("densityRelaxation"))
-    {
-        const dictionary& rDict = dict.subDict("densityRelaxation");
-        checkKeywords
-        (
-            rDict,
-            "densityRelaxation",
-            wordList({"timeScale", "maxCentroidOffset", "minFluidFraction"})
-        );
-        if (!rDict.found("timeScale"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'densityRelaxation/timeScale' is missing (s, well"
-                << " above the acoustic period L/c of the fluid)"
-                << exit(FatalIOError);
-        }
-        relaxTimeScale_ = rDict.get<scalar>("timeScale");
-        relaxMaxOffset_ =
-            rDict.lookupOrDefault<scalar>("maxCentroidOffset", 0.1);
-        relaxMinFluidFraction_ =
-            rDict.lookupOrDefault<scalar>("minFluidFraction", 0.95);
-        if (!(relaxTimeScale_ > 0))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'densityRelaxation/timeScale' must be > 0, got "
-                << relaxTimeScale_ << exit(FatalIOError);
-        }
-        if (!(relaxMaxOffset_ > 0 && relaxMaxOffset_ <= 1))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'densityRelaxation/maxCentroidOffset' must be in"
-                << " (0, 1], got " << relaxMaxOffset_ << exit(FatalIOError);
-        }
-        if (!(relaxMinFluidFraction_ >= 0 && relaxMinFluidFraction_ < 1))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'densityRelaxation/minFluidFraction' must be in"
-                << " [0, 1), got " << relaxMinFluidFraction_
-                << exit(FatalIOError);
-        }
-
-        // The kernel summed over the initial lattice
-        const scalar support = kernel_->support();
-        const label nc = label(support/dx_) + 1;
-        scalar sum = 0;
-        for (label a = -nc; a <= nc; ++a)
-        {
-            for (label b = -nc; b <= nc; ++b)
-            {
-                for (label c = -nc; c <= nc; ++c)
-                {
-                    const scalar r = dx_*Foam::sqrt(scalar(a*a + b*b + c*c));
-                    if (r < support)
-                    {
-                        sum += kernel_->W(r);
-                    }
-                }
-            }
-        }
-        latticeKernelSum_ = sum*pow3(dx_);
-    }
+    relaxation_.reset(new summationDensityRelaxation(dict, *kernel_, dx_));
 
     // Settling
     if (dict.found("damping"))
@@ -703,6 +601,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
     const label n = size();
     const bool diffusion = diffusion_->delta() > 0;
     const bool renormalised = diffusion_->renormalised();
+    const pressureGradient& pg = *pressureGradient_;
 
     #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
@@ -720,19 +619,11 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
         const scalar r = rho_[i];
         sInvRho_[i] = 1/r;
         // 1/eps of the fluidDensity form's pair terms
-        sInvEps_[i] = pressureFluidDensity_ ? 1/eps_[i] : 1;
+        sInvEps_[i] = pg.invEps(eps_[i]);
         if (forces)
         {
             // Terms of sphPairTerms::pressure
-            if (pressureFluidDensity_)
-            {
-                const scalar e = eps_[i];
-                sP_[i] = eos_.p(r, e)*e/(r*r);
-            }
-            else
-            {
-                sP_[i] = eos_.p(r, eps_[i])/(r*r);
-            }
+            sP_[i] = pg.pressureTerm(eos_.p(r, eps_[i]), r, eps_[i]);
         }
         else if (diffusion)
         {
@@ -996,22 +887,17 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     kernel_(),
     eos_(dict_),
     wallModel_(),
-    cflCoeff_(0.2),
-    viscousCoeff_(0.125),
-    forceCoeff_(0.25),
+    timeStep_(dict_),
     rhoRatioMin_(0.5),
     rhoRatioMax_(2),
     reinitInterval_(0),
-    relaxTimeScale_(0),
-    relaxMaxOffset_(0.1),
-    relaxMinFluidFraction_(0.95),
-    latticeKernelSum_(1),
+    relaxation_(),
     dampingEnd_(-GREAT),
     dampingTimeScale_(1),
     domain_(),
     hasDomain_(false),
     profiling_(false),
-    pressureFluidDensity_(true),
+    pressureGradient_(),
     initialFluidFractionPending_(false),
     cells_(1, 0),
     windows_(),
@@ -1101,13 +987,14 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     wallModel_->force().writeInfo(Info);
     Info<< ", density diffusion ";
     diffusion_->writeInfo(Info);
-    if (relaxTimeScale_ > 0)
+    if (relaxation_->active())
     {
-        Info<< ", density relaxation (time scale " << relaxTimeScale_
-            << " s, lattice kernel sum " << latticeKernelSum_ << ")";
+        Info<< ", density relaxation (time scale "
+            << relaxation_->timeScale() << " s, lattice kernel sum "
+            << relaxation_->latticeKernelSum() << ")";
     }
     Info<< ", pressure gradient "
-        << (pressureFluidDensity_ ? "fluidDensity" : "superficialDensity")
+        << pressureGradient_->type()
         << ", xsph " << xsphEps_
         << (xsphContinuity_ ? " (continuity with the drift)" : "");
     if (hasDomain_)
@@ -1202,17 +1089,10 @@ Foam::scalar Foam::sphCloud::maxDeltaT() const
         a2Max = max(a2Max, magSqr(dUdt_[i]));
     }
 
-    scalar dt = cflCoeff_*h_/(eos_.c() + std::sqrt(u2Max));
-    if (a2Max > 0)
-    {
-        dt = min(dt, forceCoeff_*std::sqrt(h_/std::sqrt(a2Max)));
-    }
-    if (nu_ > 0)
-    {
-        dt = min(dt, viscousCoeff_*h_*h_/nu_);
-    }
-    dt = min(dt, wallModel_->maxDeltaT());
-    return dt;
+    return timeStep_.maxDeltaT
+    (
+        h_, eos_.c(), nu_, u2Max, a2Max, wallModel_->maxDeltaT()
+    );
 }
 
 
@@ -1266,7 +1146,7 @@ void Foam::sphCloud::setInitialFluidFraction(const scalarField& eps)
 
 void Foam::sphCloud::holdFluidDensity(const UList<scalar>& epsOld)
 {
-    if (!pressureFluidDensity_)
+    if (!pressureGradient_->holdsFluidDensity())
     {
         return;
     }
@@ -1378,6 +1258,7 @@ void Foam::sphCloud::evolve()
     const double c0 = cpuNow();
     checkStart();
     const scalar wallDisp = wallModel_->displacement(dt);
+    const bool driftsEps = pressureGradient_->holdsFluidDensity();
     scalar maxStep = 0;
     label nOutside = 0;
     label nCrossings = 0;
@@ -1398,7 +1279,7 @@ void Foam::sphCloud::evolve()
             d = Zero;
             ++nCrossings;
         }
-        if (pressureFluidDensity_)
+        if (driftsEps)
         {
             driftEps(i, d);
         }
@@ -1447,7 +1328,7 @@ void Foam::sphCloud::evolve()
             d = Zero;
             ++nCrossings;
         }
-        if (pressureFluidDensity_)
+        if (driftsEps)
         {
             driftEps(i, d);
         }

@@ -275,6 +275,9 @@ SourceFiles
 #include "taitEquationOfState.H"
 #include "sphWallModel.H"
 #include "densityDiffusion.H"
+#include "pressureGradient.H"
+#include "summationDensityRelaxation.H"
+#include "sphTimeStepControl.H"
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
@@ -377,10 +380,8 @@ private:
             //- Walls: force, time-step bound, drifts through a wall
             autoPtr<sphWallModel> wallModel_;
 
-            //- Time-step coefficients
-            scalar cflCoeff_;
-            scalar viscousCoeff_;
-            scalar forceCoeff_;
+            //- Time-step criteria
+            sphTimeStepControl timeStep_;
 
             //- Allowed range of rho/(eps rho0)
             scalar rhoRatioMin_;
@@ -391,17 +392,8 @@ private:
             label reinitInterval_;
 
             //- Relaxation of the bulk's density towards its summation
-            //  density sum_b m_b W_ab (densityRelaxation): time scale
-            //  (0: off), the centroid offset at which it stops acting,
-            //  the fluid fraction below which it stops acting
-            scalar relaxTimeScale_;
-            scalar relaxMaxOffset_;
-            scalar relaxMinFluidFraction_;
-
-            //- sum_b W_ab dx^3 over the initial lattice (0.9973 for the
-            //  cubic spline at h = 1.3 dx): the summation density of the
-            //  lattice at rest is rho0
-            scalar latticeKernelSum_;
+            //  density sum_b m_b W_ab (densityRelaxation)
+            autoPtr<summationDensityRelaxation> relaxation_;
 
             //- Settling: velocity relaxation until dampingEnd_
             scalar dampingEnd_;
@@ -414,9 +406,8 @@ private:
             //- Print the time split at write times
             bool profiling_;
 
-            //- Pressure term: fluidDensity form (else the paper's
-            //  superficialDensity form)
-            bool pressureFluidDensity_;
+            //- Form of the pressure term and the continuity in a mixture
+            autoPtr<pressureGradient> pressureGradient_;
 
             //- The initial fluid waits for the fluid fraction of the grains
             //  (setInitialFluidFraction); its mass is not booked yet

@@ -85,7 +85,7 @@ template<class Kernel, class Diffusion>
 void Foam::sphCloud::densitySweepOf()
 {
     const Kernel& kernel = refCast<const Kernel>(*kernel_);
-    relaxTimeScale_ > 0
+    relaxation_->active()
   ? densitySweep<Kernel, Diffusion, true>(kernel)
   : densitySweep<Kernel, Diffusion, false>(kernel);
 }
@@ -325,8 +325,9 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     // The kernel's own weight W(0) (the particle's part of sum m W)
     scalar w0 = 0, f0 = 0;
     kernel.evaluate(0, w0, f0);
-    const scalar invTau = Relaxation ? 1/relaxTimeScale_ : 0;
+    const scalar invTau = Relaxation ? 1/relaxation_->timeScale() : 0;
     const scalar dx3 = pow3(dx_);
+    const pressureGradient& pg = *pressureGradient_;
 
     // Sum of the windows in thread order
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
@@ -348,22 +349,16 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             (xsphEps/bound)
            *vector(windows_.sum(nT, 1, i), windows_.sum(nT, 2, i), windows_.sum(nT, 3, i));
 
-        scalar sumR = windows_.sum(nT, 0, i);
-        if (pressureFluidDensity_)
-        {
-            // eps_a sum_b m_b/eps_b u_ab . grad W + rho_a dr_a/dt . grad eps_a:
-            // the fluid density rhoBar/eps changes with the fluid's own
-            // compression and with the grains' motion (eps at a fixed point),
-            // not with the particle's drift through the eps field (the
-            // packed velocities of this sweep)
-            const scalar e = eps_[i];
-            const vector drdt(vector(sux_[i], suy_[i], suz_[i]) + dxsphNew_[i]);
-            sumR = e*sumR;
-            if (gradEps_.size())
-            {
-                sumR += (rho_[i]/e)*(drdt & gradEps_[i]);
-            }
-        }
+        // The form's rate from the continuity sum, with the drift of
+        // this sweep's packed velocities
+        const scalar sumR = pg.continuityRate
+        (
+            windows_.sum(nT, 0, i),
+            eps_[i],
+            rho_[i],
+            vector(sux_[i], suy_[i], suz_[i]) + dxsphNew_[i],
+            gradEps_.size() ? &gradEps_[i] : nullptr
+        );
         drhodt_[i] =
             DensityDiffusion
           ? sumR + ddCoeff*eps_[i]*windows_.sum(nT, 5, i)
@@ -371,42 +366,19 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 
         if (Relaxation)
         {
-            // Towards the summation density sum_b m_b W_ab (per lattice
-            // sum of the kernel), where the kernel is full: the centroid
-            // offset |sum_b m_b r_ba W_ab|/(h sum_b m_b W_ab) is 0 in the
-            // bulk, 0.011 one spacing below a free surface or a wall (the
-            // sum short by 0.7 %), 0.24 on it (23 %), and does not
-            // change with the spacing, which the sum measures.  Nor where
-            // grains are (the fluid particles in a bed keep no spacing
-            // that eps would set), nor for particles with almost no
-            // neighbours (a drop, a splash)
+            // Towards the summation density (summationDensityRelaxation)
             const scalar sw = windows_.sum(nT, cRelax, i) + mass_[i]*w0;
-            const scalar offset =
-                mag
+            drhodt_[i] += relaxation_->rate
+            (
+                sw,
+                vector
                 (
-                    vector
-                    (
-                        windows_.sum(nT, cRelax + 1, i),
-                        windows_.sum(nT, cRelax + 2, i),
-                        windows_.sum(nT, cRelax + 3, i)
-                    )
-                )/(h_*sw);
-            const scalar numberRatio = sw*dx3/(latticeKernelSum_*mass_[i]);
-            const scalar weight =
-                max(1 - offset/relaxMaxOffset_, scalar(0))
-               *min(max((numberRatio - 0.3)/0.2, scalar(0)), scalar(1))
-               *min
-                (
-                    max
-                    (
-                        (eps_[i] - relaxMinFluidFraction_)
-                       /(1 - relaxMinFluidFraction_ + VSMALL),
-                        scalar(0)
-                    ),
-                    scalar(1)
-                );
-            drhodt_[i] +=
-                weight*invTau*(sw/latticeKernelSum_ - rho_[i]);
+                    windows_.sum(nT, cRelax + 1, i),
+                    windows_.sum(nT, cRelax + 2, i),
+                    windows_.sum(nT, cRelax + 3, i)
+                ),
+                mass_[i], rho_[i], eps_[i], h_, dx3, invTau
+            );
         }
     }
 }
