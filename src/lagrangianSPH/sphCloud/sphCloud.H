@@ -28,226 +28,112 @@ Class
     Foam::sphCloud
 
 Description
-    The fluid of dempsphFoam: weakly compressible SPH particles exactly as
-    the paper specifies (Markauskas, Kruggel-Emden & Scherer, section
-    "Governing equations of the fluid phase"), with the superficial density
-    rhoBar = eps rho_f and the fluid fraction eps carried through for the
-    DEM coupling (eps = 1 and fInt = 0 without grains):
+    The fluid of dempsphFoam: weakly compressible SPH particles as the
+    paper specifies (Markauskas, Kruggel-Emden & Scherer, "Governing
+    equations of the fluid phase"), with the superficial density
+    rhoBar = eps rho and the fluid fraction eps of the DEM coupling
+    (eps = 1 and fInt = 0 without grains):
     \verbatim
-        D rhoBar_a/Dt = sum_b m_b u_ab . grad_a W_ab
-        D u_a/Dt      = - sum_b m_b (p_a/rhoBar_a^2 + p_b/rhoBar_b^2) grad_a W_ab
-                        + sum_b m_b nu (rhoBar_a + rhoBar_b)/(rhoBar_a rhoBar_b)
-                              (r_ab . grad_a W_ab)/(r_ab^2 + delta^2) u_ab
+        D rhoBar_a/Dt = sum_b m_b u_ab . grad_a W_ab       (+ diffusion)
+        D u_a/Dt      = - sum_b m_b (p_a/rhoBar_a^2 + p_b/rhoBar_b^2)
+                              grad_a W_ab
+                        + sum_b m_b nu (rhoBar_a + rhoBar_b)/(rhoBar_a
+                              rhoBar_b) (r_ab . grad_a W_ab)/(r_ab^2
+                              + delta^2) u_ab
                         + g + fInt_a/m_a + f_wall
         p             = rho0 c^2/gamma [(rhoBar/(eps rho0))^gamma - 1]
         d r_a/dt      = u_a + eps_XSPH/max(1, S_a)
                               sum_b m_b/rhoHat_ab (u_b - u_a) W_ab
     \endverbatim
-    delta = 0.1 h (Morris et al. 1997), rhoHat_ab = (rhoBar_a + rhoBar_b)/2,
-    f_wall the repulsive force of Monaghan (1994) against the STL walls,
-    and optionally a density diffusion, off by default: Molteni &
-    Colagrossi's (2009), with the hydrostatic correction of Fourtakas et
-    al. (2019), or delta-SPH (Antuono et al. 2010), which subtracts the
-    renormalised density gradient and so keeps the bulk's density
-    consistent with its particle spacing where the kernel is cut (see
-    sphCloudTemplates.C).  A diffusion still moves density without moving
-    particles, and over many acoustic periods the bulk's density drifts
-    from its spacing (the drum's pool spread by 30 % in 40 s at rho0);
-    densityRelaxation adds (rhoSum_a - rhoBar_a)/tau to the continuity,
-    rhoSum_a = sum_b m_b W_ab/(sum W dx^3 of the lattice), where the
-    kernel is full (centroid offset below maxCentroidOffset, weighted
-    linearly), eps above minFluidFraction and the particle has
-    neighbours, and so ties the pressure to the spacing on the time
-    scale tau.  The XSPH sum is the paper's wherever its weight
-    S_a = sum_b m_b/rhoHat_ab W_ab is below 1 (0.855 in the bulk at
-    h = 1.3 dx); where particles crowd (in a bed whose grains have not
-    displaced the fluid particles, V = m/rhoBar grows as 1/eps and S_a is
-    about 0.855/eps: up to 3 in the drum's lifter pockets) it is divided
-    by S_a, so that
-    the drift stays the convex combination (1 - eps_XSPH) u_a
-    + eps_XSPH u_mean: with eps_XSPH S_a >= 1 the particle would stop
-    moving with its own velocity and run away (see sphCloudTemplates.C).
-    With xsphContinuity the continuity sum takes the drift velocity
-    u + xsph (of the first half step) instead of u: the paper's form lets
-    the density part from the particle spacing wherever the drift differs
-    from u (the sum m W follows the motion, the density does not), and
-    a particle pressed closer by its drift feels no pressure for it.
+    delta = viscosityDelta h (Morris et al. 1997), rhoHat_ab the mean of
+    the two densities, S_a = sum_b m_b/rhoHat_ab W_ab the XSPH weight
+    (0.855 in the bulk at h = 1.3 dx: there this is the paper's XSPH;
+    where particles crowd, in a bed of grains, the drift stays the convex
+    combination of u_a and its neighbours' mean).  With xsphContinuity
+    the continuity takes the drift u + xsph instead of u, so that the
+    density follows the particles' spacing.
 
-    Mixtures (keyword pressureGradient; both identical for eps = 1 and
-    where no grain is near):
-    \verbatim
-      superficialDensity: the paper's equations as written above
-      fluidDensity (default):
-        D u_a/Dt|p  = - 1/eps_a sum_b m_b/eps_b (p_a/rho_a^2 + p_b/rho_b^2)
-                          grad_a W_ab
-        D rhoBar_a/Dt = eps_a sum_b m_b/eps_b u_ab . grad_a W_ab
-                        + rho_a (u_a + xsph_a) . grad eps_a
-        eps_a drifts with the particle, eps_a += grad eps_a . dr_a, between
-        the coupling's updates
-    \endverbatim
-    rho = rhoBar/eps is the fluid's own density, m/eps = rho V (V = m/rhoBar
-    the volume a particle occupies), grad eps_a = -sum_i V_i grad_a W_ai
-    from the coupling (gradEps()).  Both pressure terms are -grad p/rhoBar
-    in the continuum (model B: the fluid carries the whole pressure
-    gradient, the grains get F_D/eps - V rho_f g).  Why not the paper's:
-      - statics: it gets -grad p/rhoBar as grad(p/rhoBar) + p/rhoBar^2 grad
-        rhoBar, two large terms that cancel where eps varies, each with an
-        O(1) kernel error where eps changes over a kernel (a bed's top,
-        walls, the pores): a mixture at rest (grad p = rho_f g) is pushed
-        by ~0.7 g on average and up to 1.5-8 g.  The fluidDensity term is
-        the standard SPH pressure term of a fluid of density rho (varies
-        ~1 %) over 1/eps_a: residual 0.05 g in a bed (as in clear water)
-        on a lattice of uniform V, and the pair force V_a V_b rho_a rho_b
-        (p_a/rho_a^2 + p_b/rho_b^2) grad W is antisymmetric (momentum is
-        conserved exactly);
-      - dynamics: with the paper's continuity and equation of state the
-        pressure of a particle follows eps at its position, which the
-        coupling updates one step late: a delayed spring of stiffness
-        ~ rho0 c^2 |grad eps|/(eps^2 rho h) (|grad eps| ~ 100/m in a bed)
-        that the leapfrog amplifies at ~ (stiffness) dt/2 ~ 300/s: pore
-        fluid noise grows to 0.2-1 m/s in 0.1 s whatever pressure term.
-        With the continuity above and the drifting eps, rho_a changes by
-        sum_b (m_b/eps_b) u_ab . grad W only, the drift through the eps
-        field cancels exactly, and pressure term and continuity are the
-        adjoint pair of standard SPH (energy sum_a m_a |u_a|^2/2 +
-        (m_a/eps_a) e(rho_a) conserved up to the slow change of m/eps).
-        The grains' motion would still compress the fluid (eps changes at
-        a fixed point at each coupling update): with model B's forces the
-        grains do no work against that pressure (they feel rho_f g, not
-        grad p), so it is energy from nowhere, released as fluid jets
-        (2-3x the dam-break speed where a bed spreads under a water
-        film).  The coupling therefore scales rhoBar with eps at its
-        updates (holdFluidDensity, couplingProperties holdFluidDensity):
-        rho changes by the fluid's own motion only.
-    A mixture at rest needs V = m/rhoBar uniform: a lattice of spacing dx
-    with m_a = eps_a rho0 dx^3 and rhoBar_a = eps_a rho(p), p the water
-    column (initialFluid fluidFractionFromGrains).
+    The cloud owns the particles and its sub-models:
+      - kernel (sphKernel), equation of state (taitEquationOfState);
+      - densityDiffusion (none | molteniColagrossi | deltaSPH),
+        summationDensityRelaxation, Shepard re-initialisation;
+      - pressureGradient (fluidDensity | superficialDensity): the form of
+        the pressure term and the continuity in a mixture;
+      - sphWallModel: the repulsive STL walls, their time-step bound and
+        drifts through a wall;
+      - sphTimeStepControl: CFL, force, viscous and wall bounds;
+      - sortedCellList and pairWindows (particleTools): storage in cell
+        order, stencils of index ranges, deterministic thread windows.
+    The two pair sweeps of a step are compiled for the run's kernel and
+    diffusion (sphCloudSweeps.C): each pair is evaluated once and both
+    particles updated, so results repeat exactly for a thread count and
+    differ at round-off between thread counts.
 
     Time integration: Stoermer-Verlet (kick-drift-kick) with the density
-    drifting like a position, which makes the coupled velocity-density
-    (acoustic) system symplectic, neutrally stable and second order:
+    drifting like a position: symplectic and neutrally stable for the
+    acoustic waves (a single sweep per step, Heun's method, amplifies them
+    by (omega dt)^4/4 a step).  The rates a_n and xsph_n are restart
+    state, so a restarted run continues bit for bit.
     \verbatim
-        u(n+1/2)   = u_n + dt/2 a_n
-        r(n+1/2)   = r_n + dt/2 (u(n+1/2) + xsph_n)
-        Drho, xsph at (r(n+1/2), u(n+1/2))              density sweep
-        rho(n+1)   = rho_n + dt Drho
-        r(n+1)     = r(n+1/2) + dt/2 (u(n+1/2) + xsph)
-        a(n+1)     at (r(n+1), rho(n+1), u(n+1/2) + dt/2 a_n)   force sweep
-        u(n+1)     = u(n+1/2) + dt/2 a(n+1)
+        u(n+1/2) = u_n + dt/2 a_n
+        r(n+1/2) = r_n + dt/2 (u(n+1/2) + xsph_n)
+        Drho, xsph at (r(n+1/2), u(n+1/2))                 density sweep
+        rho(n+1) = rho_n + dt Drho
+        r(n+1)   = r(n+1/2) + dt/2 (u(n+1/2) + xsph)
+        a(n+1)   at (r(n+1), rho(n+1), u(n+1/2) + dt/2 a_n)  force sweep
+        u(n+1)   = u(n+1/2) + dt/2 a(n+1)
     \endverbatim
-    A single sweep per step that evaluates the pressure force and the
-    continuity rate from the same state (the predicted leapfrog) is Heun's
-    method for the acoustic waves and amplifies them by about
-    (omega dt)^4/4 per step: a column at rest does not stay at rest.  The
-    two sweeps share the neighbour search and each carries only its own
-    terms.  The rates a_n and xsph_n are part of the restart state, so a
-    restarted run continues bit for bit.  The time-step limit (maxDeltaT)
-    combines the acoustic CFL, viscous and force criteria and a bound for
-    the wall contacts: the force criterion takes h as the length over which
-    the acceleration changes, but a repulsive wall's force changes over
-    r/(p1 + 1), so a particle driven at 2-4 m/s into a wall (a lifter
-    entering the pool, a falling jet) meets an oscillation with
-    omega dt > 1 and leaves faster than it came (leapfrog's energy error;
-    unstable past omega dt = 2).  The bound is
-    dt <= wall/sqrt(max_a sum_w -df/dr(d_aw)) (omega dt <= wall), over the
-    particles nearer a wall than its range; at rest on a wall it is above
-    the CFL step and costs nothing.
 
-    Neighbour search: particles are binned into a cellLinkedList of cells
-    about h (half the kernel support), particle storage is reordered into
-    cell order at each rebuild (so every row of cells is a contiguous index
-    range and the inner loops are unit-stride and vectorise), and the
-    list is rebuilt only when the particles have moved further than a skin
-    since (a Verlet-list idea without the list: no per-pair memory).  Pair
-    loops evaluate each pair once and update both particles, every thread
-    into its own accumulators, summed in thread order: deterministic, and
-    independent of the number of OpenMP threads up to round-off.  Clouds
-    smaller than minParallelSize run on one thread (barriers would cost
-    more than the loops).  Storage order changes inside
-    evolve(): use ids() to follow particles.
-
-    Robustness: particles leaving the domain box are removed and counted;
-    a NaN or a density outside densityRange writes the state at the start
-    of the failing step and stops with the time and the particle id.
+    Robustness: particles leaving the domain box or entering a remove
+    zone are removed and booked in the mass ledger; a NaN or a density
+    outside densityRange writes the state at the start of the failing
+    step and stops with the time and the particle id.
 
 Usage
-    constant/sphProperties:
-    \verbatim
-    kernel          cubicSpline;    // cubicSpline | wendlandC2
-    dx              0.02;           // lattice spacing of the initial fluid
-    hdx             1.3;            // h = hdx dx
-    rho0            1000;
-    nu              1e-6;           // kinematic viscosity
-    gamma           1;              // Tait exponent (optional, 1)
-    maxVelocity     4;              // c = 10 maxVelocity, or give c
-    xsph            0.5;            // optional
-    xsphContinuity  false;          // optional: continuity with u + xsph
-    viscosityDelta  0.1;            // delta/h (optional)
-
-    wallForce       { D 19.6; r0 0.01; }  // optional: D u_max^2, r0 dx/2
-    densityDiffusion { type none; }  // or molteniColagrossi; delta 0.1;
-                                    // hydrostaticCorrection true;
-                                    // or deltaSPH; delta 0.1;
-                                    // renormalisationInterval 1;
-    timeStep        { CFL 0.2; viscous 0.125; force 0.25; wall 0.5; } // optional
-    neighbourSearch                 // optional (skins in h)
-    {
-        skin 0.2;
-        cellFactor 1;               // cells of cellFactor (support +
-                                    // skin); the stencil's rows are cut
-                                    // to the sphere's chord, so long
-                                    // rows cost least
-        wallSkin 2;                 // extra range of the wall queries
-        wallCacheSkin 0.5;          // movement allowed to a particle's
-                                    // cached wall triangles (0: none)
-    }
-    domain          { min (-1 -1 -1); max (2 2 2); } // optional, else walls' box
-    densityRange    (0.5 2);        // optional: rho/(eps rho0) allowed
-    damping         { endTime 0.3; timeScale 0.02; } // optional settling
-    densityReinitialisation { interval 20; }      // optional Shepard filter
-    densityRelaxation               // optional: towards sum_b m_b W_ab
-    {
-        timeScale       0.2;        // s, well above the acoustic period
-        maxCentroidOffset 0.1;      // optional: none where the kernel is cut
-        minFluidFraction 0.95;      // optional: none in beds of grains
-    }
-    profiling       false;          // optional: time split at write times
-    minParallelSize 8192;           // optional: smaller clouds on 1 thread
-
-    pressureGradient fluidDensity;  // optional: | superficialDensity
-
-    initialFluid
-    {
-        wallClearance   0.01;       // optional, default dx/2: lattice points
-                                    // nearer a wall are moved out to it
-        wallClearanceAction push;   // optional: push (default) or drop
-        // optional: each particle's mass and density times the fluid
-        // fraction eps_a of the grains at the start (set by the coupling
-        // before the first step: a lattice of uniform V = dx^3 through a
-        // bed, m_a = eps_a rho0 dx^3, rhoBar_a = eps_a rho(p))
-        fluidFractionFromGrains false;
-
-        column
-        {
-            type        box;        // any particleRegion
-            min         (0 0 0);
-            max         (0.2 0.3 0.4);
-            U           (0 0 0);    // optional
-            hydrostatic true;       // optional: rho from the weight above
-        }
-    }
-    \endverbatim
+    constant/sphProperties (the sub-models' entries are in their headers):
+    \table
+        Property         | Description                      | Required | Default
+        kernel           | cubicSpline, wendlandC2          | yes |
+        dx               | lattice spacing of the fluid     | yes |
+        hdx              | h/dx                             | yes |
+        rho0             | reference density                | yes |
+        nu               | kinematic viscosity              | yes |
+        maxVelocity      | c = 10 maxVelocity (or give c)   | yes |
+        gamma            | Tait exponent                    | no  | 1
+        xsph             | eps_XSPH in [0, 1]               | no  | 0.5
+        xsphContinuity   | continuity with u + xsph         | no  | false
+        viscosityDelta   | delta/h of the Morris term       | no  | 0.1
+        pressureGradient | pressureGradient form            | no  | fluidDensity
+        densityDiffusion | { type ...; } densityDiffusion   | no  | none
+        densityRelaxation | summationDensityRelaxation      | no  | off
+        densityReinitialisation | { interval N; } Shepard   | no  | off
+        wallForce        | sphWallForce, see sphWallModel   | no  | monaghan
+        timeStep         | sphTimeStepControl, sphWallModel | no  |
+        neighbourSearch  | { skin 0.2; cellFactor 1; wallSkin 2; wallCacheSkin 0.5; } (in h) | no |
+        domain           | { min ..; max ..; } removal box  | no  | walls' box + 10 %
+        densityRange     | allowed rho/(eps rho0)           | no  | (0.5 2)
+        damping          | { endTime ..; timeScale ..; } settling | no |
+        minParallelSize  | smaller clouds run on one thread | no  | 8192
+        profiling        | time split at write times        | no  | false
+        removeZones      | particleRemovalZones             | no  |
+        feed             | latticeFeed chunks               | no  |
+        initialFluid     | particleRegion dictionaries, with U, hydrostatic; wallClearance, wallClearanceAction push/drop, fluidFractionFromGrains | yes, for a new run |
+    \endtable
 
     Restart fields (written at write times, full precision):
     <time>/fluid/{positions, U, rho, p, mass, eps, id, dUdt, drhodt, dxsph}
-    and gradRho with delta-SPH.
-    VTK: VTK/fluid_<timeIndex>.vtp with U, rho, p, eps, id.
+    and gradRho with deltaSPH.  VTK: VTK/fluid_<timeIndex>.vtp with U,
+    rho, p, eps, id.
 
 SourceFiles
     sphCloud.C
     sphCloudI.H
+    sphCloudInitialFluid.C
+    sphCloudEvolve.C
+    sphCloudStateCheck.C
     sphCloudIO.C
     sphCloudTemplates.C
+    sphCloudSweeps.C
 
 \*---------------------------------------------------------------------------*/
 

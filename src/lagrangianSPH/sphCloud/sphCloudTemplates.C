@@ -25,52 +25,26 @@ License
 
 
 Description
-    The pair sweeps of sphCloud.
+    The pair sweeps of sphCloud, templates over the kernel's type and the
+    density diffusion's pairTerm (instantiated by sphCloudSweeps.C).
 
     The continuity/XSPH and force sweeps are symmetric: each pair is
     evaluated once, from the particle with the lower index, and both sides
     are updated (the per-pair terms are in sphPairTerms.H).  Particle i
-    visits the index ranges of its cell stencil (cellRanges) from the
-    row of its own cell on, clipped to the indices after i: storage is in
-    cell order, so every range is unit-stride and its loop is an OpenMP
-    simd loop (AVX2 or AVX-512 with -march=native), branch-free (pairs
-    beyond the support contribute exact zeros), with a reduction for the
-    i side and unit-stride read-modify-writes for the partners.
+    visits the index ranges of its stencil (sortedCellList::partnerRanges)
+    from the row of its own cell on, clipped to the indices after i:
+    storage is in cell order, so every range is unit-stride and its loop
+    is an OpenMP simd loop, branch-free (pairs beyond the support
+    contribute exact zeros), with a reduction for the i side and
+    unit-stride read-modify-writes for the partners.  Each thread adds
+    into its own window of accumulators (pairWindows), summed in thread
+    order.
 
-    The loops are written in the sweep itself, over the ranges that
-    cellRanges lists, not in a lambda called per range: there every
-    operand is read through the lambda's references, which the stores to
-    the accumulators might change, and gcc 12 vectorised the loops only
-    with AVX-512's masked loads.  With AVX2 (AMD Zen 3) they ran scalar;
-    written so, and with -fno-trapping-math (Make/options), they run in
-    4 lanes there: on the dam-break bench 2.2 times the particle-steps
-    per second (1 and 2 threads, with and without delta-SPH).
-
-    Storage is also sorted by x within each cell (rebuild), so a row of
-    cells is sorted by the binned x, and cellRanges cuts each row to the
-    chord of the stencil's sphere.  The cells can then be as large as the
-    stencil's radius (cellFactor 1, the default): 8 rows holding 3.0
-    times the sphere's volume, against 21 rows holding 2.5 times it with
-    cells of half the radius (and no cut: 8 rows, 4.9 times).  The longer
-    rows cost less than the extra candidates: on the bench (AVX2) 1.20-1.33
-    times the particle-steps per second of cells of half the radius.  Each thread adds
-    into its own window of accumulators (its particles and the partners
-    they reach, pairWindows); the windows are summed in thread order.
-    So a run is deterministic for a given thread count, and runs on
-    different thread counts differ at round-off only (the contributions
-    of pairs across two threads' particles are added in another order).
-
-    Measured and dropped (25k dam break, 1 thread, CPU time, A/B; with
-    the loops still in a lambda, on an AVX-512 machine):
-    - rounding each range up to whole 8-lane vectors with masked lanes
-      (instead of gcc's 4-lane/scalar remainder): 0.53 -> 0.33 M
-      particle-steps per CPU-second, slower;
-    - one fused sweep per step (Adams-Bashforth 2 predictor, trapezoidal
-      corrector, stable and slightly dissipative for omega dt < 0.65):
-      0.72 -> 0.44 M, slower with gcc 12 (one loop with eight sums, or
-      two loops per range), cause not found.
-    (A version with fixed 8-lane chunks and per-lane sums, which would
-    save the per-range horizontal sums, was not vectorised by gcc 12.)
+    The loops are written in the sweep itself, not in a lambda called per
+    range: through a lambda's references gcc must assume that the stores
+    to the accumulators change the operands, and it leaves the loops
+    scalar without AVX-512's masked loads.  -fno-trapping-math
+    (Make/options) lets it if-convert the kernels' selects.
 
 \*---------------------------------------------------------------------------*/
 

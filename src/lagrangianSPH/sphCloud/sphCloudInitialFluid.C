@@ -1,0 +1,175 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "particleRegion.H"
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::sphCloud::createInitialFluid()
+{
+    if (!dict_.found("initialFluid"))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "no restart fields in " << time_.timeName()/name()
+            << " and no entry 'initialFluid' to create the fluid from"
+            << exit(FatalIOError);
+    }
+    const dictionary& fluidDict = dict_.subDict("initialFluid");
+    initialFluidFractionPending_ =
+        fluidDict.lookupOrDefault<Switch>("fluidFractionFromGrains", false);
+
+    DynamicList<point> pts;
+    DynamicList<vector> Us;
+    DynamicList<scalar> rhos;
+
+    const scalar magG = mag(g_);
+    const vector gHat(magG > 0 ? g_/magG : vector::zero);
+
+    // A lattice point nearer a wall than the lattice's own wall distance
+    // dx/2 starts inside the repulsive force's range and is launched (from
+    // 0.8 r0 with about sqrt(1.5 D), metres per second).  Lattices cut by
+    // curved or oblique walls leave such points: they are moved out along
+    // the wall normal to the clearance (push, the default: no gap, no mass
+    // lost) or left out (drop)
+    const scalar clearance =
+        (1 - 1e-6)*fluidDict.lookupOrDefault<scalar>("wallClearance", 0.5*dx_);
+    const word action
+    (
+        fluidDict.lookupOrDefault<word>("wallClearanceAction", "push")
+    );
+    if (action != "push" && action != "drop")
+    {
+        FatalIOErrorInFunction(fluidDict)
+            << "entry 'wallClearanceAction' must be push or drop, got "
+            << action << exit(FatalIOError);
+    }
+    const bool push = (action == "push");
+    DynamicList<wallContact> contacts;
+
+    for (const entry& e : fluidDict)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        const dictionary& rDict = e.dict();
+        autoPtr<particleRegion> region(particleRegion::New(rDict, time_));
+
+        const pointField lattice(region->lattice(dx_));
+        const vector U0(rDict.lookupOrDefault<vector>("U", Zero));
+        const bool hydrostatic =
+            rDict.lookupOrDefault<Switch>("hydrostatic", false);
+
+        // Hydrostatic start: the pressure of the column above, from the
+        // highest lattice point plus half a spacing (the free surface)
+        scalar top = -GREAT;
+        for (const point& p : lattice)
+        {
+            top = max(top, -(p & gHat));
+        }
+        top += 0.5*dx_;
+
+        label nClose = 0;
+        const label nBefore = pts.size();
+        for (point p : lattice)
+        {
+            if (clearance > 0 && !walls_.empty())
+            {
+                contacts.clear();
+                walls_.findContacts(p, clearance, contacts);
+                if (contacts.size())
+                {
+                    ++nClose;
+                    if (!push)
+                    {
+                        continue;
+                    }
+                    // Out of each wall in turn (corners: both), checked
+                    // once more; a point that cannot be cleared is dropped
+                    for (label iter = 0; iter < 3 && contacts.size(); ++iter)
+                    {
+                        for (const wallContact& c : contacts)
+                        {
+                            p += (clearance*(1 + 1e-6) - c.distance)*c.normal;
+                        }
+                        contacts.clear();
+                        walls_.findContacts(p, clearance, contacts);
+                    }
+                    if (contacts.size())
+                    {
+                        continue;
+                    }
+                }
+            }
+            pts.append(p);
+            Us.append(U0);
+            if (hydrostatic && magG > 0)
+            {
+                const scalar depth = top + (p & gHat);
+                rhos.append(eos_.rho(eos_.rho0()*magG*depth, 1));
+            }
+            else
+            {
+                rhos.append(eos_.rho0());
+            }
+        }
+
+        Info<< "fluid: region " << region->name() << " (" << region->type()
+            << "): " << pts.size() - nBefore << " particles";
+        if (nClose)
+        {
+            Info<< " (" << nClose << " lattice points nearer a wall than "
+                << clearance << (push ? " moved out)" : " left out)");
+        }
+        Info<< endl;
+    }
+
+    const label n = pts.size();
+    positions_.transfer(pts);
+    U_.transfer(Us);
+    rho_.transfer(rhos);
+
+    ids_.setSize(n);
+    forAll(ids_, i)
+    {
+        ids_[i] = i;
+    }
+    mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
+    eps_.setSize(n, 1);
+    fInt_.setSize(n, Zero);
+    p_.setSize(n);
+    forAll(p_, i)
+    {
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,178 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
+{
+    const label n = size();
+    const scalar rho0 = eos_.rho0();
+
+    // A particle whose own state went bad is named before the neighbours
+    // it contaminated through the pair sums
+    label badState = labelMax;
+    label badNew = labelMax;
+
+    #pragma omp parallel for schedule(static) if(parallel()) \
+        reduction(min:badState) reduction(min:badNew)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar ratio = rho_[i]/(eps_[i]*rho0);
+        if
+        (
+            !std::isfinite(ratio)
+         || !std::isfinite(magSqr(U_[i]) + magSqr(positions_[i]))
+        )
+        {
+            badState = min(badState, i);
+        }
+
+        if
+        (
+            !std::isfinite
+            (
+                magSqr(U_[i] + dtHalf*newAcceleration(i))
+              + magSqr(dxsphNew_[i])
+            )
+         || ratio < rhoRatioMin_
+         || ratio > rhoRatioMax_
+        )
+        {
+            badNew = min(badNew, i);
+        }
+    }
+
+    if (badState != labelMax)
+    {
+        return badState;
+    }
+    return badNew == labelMax ? -1 : badNew;
+}
+
+
+void Foam::sphCloud::checkStart() const
+{
+    // The state handed to evolve(): the coupling's eps and fInt included
+    const label n = size();
+    const scalar rho0 = eos_.rho0();
+    label bad = labelMax;
+
+    #pragma omp parallel for schedule(static) if(parallel()) reduction(min:bad)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar ratio = rho_[i]/(eps_[i]*rho0);
+        if
+        (
+            !std::isfinite
+            (
+                ratio + magSqr(U_[i]) + magSqr(positions_[i])
+              + magSqr(fInt_[i])
+            )
+         || !(eps_[i] > 0 && eps_[i] <= 1)
+         || ratio < rhoRatioMin_
+         || ratio > rhoRatioMax_
+        )
+        {
+            bad = min(bad, i);
+        }
+    }
+
+    if (bad != labelMax)
+    {
+        const word lastGood(time_.timeName(time_.value() - time_.deltaTValue()));
+        writeLastGoodState();
+
+        FatalErrorInFunction
+            << "fluid particle id " << ids_[bad] << " has a non-physical"
+            << " state at the start of the step to time " << time_.timeName()
+            << ": position " << positions_[bad] << ", U " << U_[bad]
+            << ", rho/(eps rho0) " << rho_[bad]/(eps_[bad]*rho0) << ", eps "
+            << eps_[bad] << ", fInt " << fInt_[bad] << nl
+            << "    (allowed densityRange " << rhoRatioMin_ << ' '
+            << rhoRatioMax_ << "); that state, time " << lastGood
+            << ", is written to " << time_.path()/lastGood
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::sphCloud::writeLastGoodState() const
+{
+    // The whole case at the start of the step, not only the fluid: the
+    // grains advance after the fluid, so they too are still there, and a
+    // restart from latestTime must find both clouds and uniform/time
+    Time& runTime = const_cast<Time&>(time_);
+    const scalar t = runTime.value();
+    const label index = runTime.timeIndex();
+    runTime.setTime(t - runTime.deltaTValue(), index - 1);
+    runTime.writeNow();
+    runTime.setTime(t, index);
+}
+
+
+void Foam::sphCloud::failStep(const label bad, const scalar dt)
+{
+    const scalar dtHalf = 0.5*dt;
+    const scalar rhoNew = rho_[bad];
+    const vector UNew(U_[bad] + dtHalf*newAcceleration(bad));
+    const point xNew(positions_[bad]);
+
+    // Undo the drifts, the density update and the first kick: the state
+    // at t - deltaT
+    const label n = size();
+    for (label i = 0; i < n; ++i)
+    {
+        positions_[i] -=
+            dtHalf*(U_[i] + dxsphNew_[i]) + dtHalf*(U_[i] + dxsph_[i]);
+        rho_[i] -= dt*drhodt_[i];
+        U_[i] -= dtHalf*dUdt_[i];
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+    }
+
+    const word lastGood(time_.timeName(time_.value() - dt));
+    writeLastGoodState();
+
+    FatalErrorInFunction
+        << "fluid particle id " << ids_[bad] << " has a non-physical state"
+        << " at time " << time_.timeName() << ": position " << xNew
+        << ", U " << UNew << ", rho/(eps rho0) "
+        << rhoNew/(eps_[bad]*eos_.rho0())
+        << " (allowed densityRange " << rhoRatioMin_ << ' '
+        << rhoRatioMax_ << ")" << nl
+        << "    the state of the last good step, time " << lastGood
+        << ", is written to " << time_.path()/lastGood << nl
+        << "    reduce the time step (timeStep coefficients, maxDeltaT)"
+        << " or check the walls and the initial fluid"
+        << exit(FatalError);
+}
+
+
+// ************************************************************************* //
