@@ -113,14 +113,7 @@ void Foam::sphCloud::readParameters()
             << "entry 'nu' must be >= 0, got " << nu_ << exit(FatalIOError);
     }
 
-    xsphEps_ = dict.lookupOrDefault<scalar>("xsph", 0.5);
-    xsphContinuity_ = dict.lookupOrDefault<Switch>("xsphContinuity", false);
-    if (!(xsphEps_ >= 0 && xsphEps_ <= 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'xsph' must be in [0, 1], got " << xsphEps_
-            << exit(FatalIOError);
-    }
+    transport_ = transportVelocity::New(dict);
 
     const scalar delta = dict.lookupOrDefault<scalar>("viscosityDelta", 0.1);
     if (!(delta > 0))
@@ -307,8 +300,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     dx_(0),
     h_(0),
     nu_(0),
-    xsphEps_(0),
-    xsphContinuity_(false),
+    transport_(),
     eta2_(0),
     diffusion_(),
     sweepsSinceMoments_(-1),
@@ -424,8 +416,8 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     }
     Info<< ", pressure gradient "
         << pressureGradient_->type()
-        << ", xsph " << xsphEps_
-        << (xsphContinuity_ ? " (continuity with the drift)" : "");
+        << ", transport velocity ";
+    transport_->writeInfo(Info);
     if (hasDomain_)
     {
         Info<< ", domain " << domain_;

@@ -59,6 +59,8 @@ Description
         summationDensityRelaxation, Shepard re-initialisation;
       - pressureGradient (fluidDensity | superficialDensity): the form of
         the pressure term and the continuity in a mixture;
+      - transportVelocity (none | xsph | boundedXsph): the drift's XSPH
+        correction;
       - sphWallModel: the repulsive STL walls, their time-step bound and
         drifts through a wall;
       - sphTimeStepControl: CFL, force, viscous and wall bounds;
@@ -100,6 +102,7 @@ Usage
         nu               | kinematic viscosity              | yes |
         maxVelocity      | c = 10 maxVelocity (or give c)   | yes |
         gamma            | Tait exponent                    | no  | 1
+        transportVelocity | none, xsph, boundedXsph         | no  | boundedXsph
         xsph             | eps_XSPH in [0, 1]               | no  | 0.5
         xsphContinuity   | continuity with u + xsph         | no  | false
         viscosityDelta   | delta/h of the Morris term       | no  | 0.1
@@ -162,6 +165,7 @@ SourceFiles
 #include "sphWallModel.H"
 #include "densityDiffusion.H"
 #include "pressureGradient.H"
+#include "transportVelocity.H"
 #include "summationDensityRelaxation.H"
 #include "sphTimeStepControl.H"
 #include "particleRemovalZones.H"
@@ -237,12 +241,8 @@ private:
             //- Kinematic viscosity
             scalar nu_;
 
-            //- XSPH coefficient
-            scalar xsphEps_;
-
-            //- Continuity with the drift velocity u + xsph (the particles'
-            //  motion) instead of u (the paper's)
-            bool xsphContinuity_;
+            //- Transport velocity: the XSPH correction of the drift
+            autoPtr<transportVelocity> transport_;
 
             //- (delta h)^2 of the Morris viscosity
             scalar eta2_;

@@ -80,7 +80,7 @@ void Foam::sphCloud::resizePairData(const label n)
         sGy_.setSize(n);
         sGz_.setSize(n);
     }
-    if (xsphContinuity_)
+    if (transport_->continuityWithDrift())
     {
         svx_.setSize(n);
         svy_.setSize(n);
@@ -253,7 +253,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
                 sGz_[i] = gr.z();
             }
         }
-        if (!forces && xsphContinuity_)
+        if (!forces && transport_->continuityWithDrift())
         {
             // The drift of the first half step
             const vector& d = dxsph_[i];

@@ -75,7 +75,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const label n = size();
     const scalar R = kernel.support() + cells_.maxDisplacement();
 
-    const scalar xsphEps = xsphEps_;
+    const bool continuityWithDrift = transport_->continuityWithDrift();
     const scalar ddCoeff = 2*diffusion_->delta()*h_*eos_.c();
     const scalar eta2 = eta2_;
 
@@ -93,9 +93,9 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar* __restrict__ uy = suy_.cdata();
     const scalar* __restrict__ uz = suz_.cdata();
     // Velocities of the continuity term: u, or the drift u + xsph
-    const scalar* __restrict__ cvx = xsphContinuity_ ? svx_.cdata() : ux;
-    const scalar* __restrict__ cvy = xsphContinuity_ ? svy_.cdata() : uy;
-    const scalar* __restrict__ cvz = xsphContinuity_ ? svz_.cdata() : uz;
+    const scalar* __restrict__ cvx = continuityWithDrift ? svx_.cdata() : ux;
+    const scalar* __restrict__ cvy = continuityWithDrift ? svy_.cdata() : uy;
+    const scalar* __restrict__ cvz = continuityWithDrift ? svz_.cdata() : uz;
     const scalar* __restrict__ rho = rho_.cdata();
     const scalar* __restrict__ invRho = sInvRho_.cdata();
     const scalar* __restrict__ m = mass_.cdata();
@@ -302,26 +302,25 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar invTau = Relaxation ? 1/relaxation_->timeScale() : 0;
     const scalar dx3 = pow3(dx_);
     const pressureGradient& pg = *pressureGradient_;
+    const transportVelocity& tv = *transport_;
 
     // Sum of the windows in thread order
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
     for (label i = 0; i < n; ++i)
     {
-        // Bounded by the weight sum S_a = sum_b m_b/rhoHat_ab W_ab: with
-        // e = eps_XSPH the drift u_a (1 - e S_a) + e sum_b (...) u_b would
-        // weigh the particle's own velocity by 1 - e S_a, which vanishes
-        // and turns negative where S_a >= 1/e.  Fluid particles crowd so in
-        // a bed: V = m/rhoBar grows as 1/eps there and S_a is about
-        // 0.855/eps (up to 3 in the drum's lifter pockets).  The particle
-        // then no longer moves with its velocity, the pressure cannot stop
-        // it, and it runs away (the drum's blow-up at 3.09 s).  With the
-        // bound the drift is the convex combination (1 - e) u_a + e u_mean
-        // there; in the bulk S_a < 1 (0.855 on a lattice at h = 1.3 dx) and
-        // this is the paper's XSPH
-        const scalar bound = max(windows_.sum(nT, 4, i), scalar(1));
+        // The transport velocity's correction from the XSPH sum and its
+        // weight S_a
         dxsphNew_[i] =
-            (xsphEps/bound)
-           *vector(windows_.sum(nT, 1, i), windows_.sum(nT, 2, i), windows_.sum(nT, 3, i));
+            tv.correction
+            (
+                vector
+                (
+                    windows_.sum(nT, 1, i),
+                    windows_.sum(nT, 2, i),
+                    windows_.sum(nT, 3, i)
+                ),
+                windows_.sum(nT, 4, i)
+            );
 
         // The form's rate from the continuity sum, with the drift of
         // this sweep's packed velocities

@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | dempsphFoam: DEM-SPH particle solver
+   \\    /   O peration     | built on OpenFOAM
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 dempsphFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of dempsphFoam.
+
+    dempsphFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    dempsphFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::transportVelocities::noTransportVelocity
+
+Description
+    No correction: the particles move with their velocity u.
+
+Usage
+    \verbatim
+    transportVelocity   none;
+    \endverbatim
+
+SourceFiles
+    noTransportVelocity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef transportVelocities_noTransportVelocity_H
+#define transportVelocities_noTransportVelocity_H
+
+#include "transportVelocity.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace transportVelocities
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class noTransportVelocity Declaration
+\*---------------------------------------------------------------------------*/
+
+class noTransportVelocity
+:
+    public transportVelocity
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        //- Construct from constant/sphProperties
+        explicit noTransportVelocity(const dictionary& sphDict);
+
+
+    // Member Functions
+
+        //- The correction from the XSPH sum X and its weight S
+        virtual vector correction(const vector& X, const scalar S) const
+        {
+            return Zero;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace transportVelocities
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
