@@ -5,9 +5,10 @@
 #   drumGeometry.py: parametric geometry of the laboratory float-sink drum.
 #
 #   Reads system/drumDict (radius, length, lifters, lifterHeight, lifterLip,
-#   thickness, separatingWalls, omega, h, hdx, prefillVolume, ...; any entry
-#   can be overridden on the command line, e.g. "-lifters 8 -separatingWalls
-#   no") and writes
+#   thickness, separatingWalls, omega, h, hdx, prefillVolume, ...; with the
+#   files it #includes; an unknown keyword is an error that names the file
+#   and lists the valid ones; any entry can be overridden on the command
+#   line, e.g. "-lifters 8 -separatingWalls no") and writes
 #
 #     constant/triSurface/drum.stl            shell + lifters (rotating)
 #     constant/triSurface/endWalls.stl        discharge and feed end plates
@@ -32,14 +33,21 @@
 #   With omega > 0 (about +x) the bottom of the shell moves towards -z, so
 #   the lifters rise on the -z side and pass the top towards +z.
 #
-#   Only numpy is needed.
+#   Needs numpy and the project's python/dempsph package (matplotlib for
+#   -plot).  drumGeometry.py -help lists the options.
 # -----------------------------------------------------------------------------
 
 import os
-import re
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "..", ".."),
+                                "python"))
+from dempsph import cli, dictionary                         # noqa: E402
+from dempsph.stl import normals, writeStl                   # noqa: E402
 
 
 # -- Dictionary input ---------------------------------------------------------
@@ -64,81 +72,46 @@ DEFAULTS = {
 }
 
 
-def readFoamDict(fileName):
-    """Top-level 'keyword value;' entries of an OpenFOAM dictionary as
-    strings (sub-dictionaries such as FoamFile are skipped)."""
-    text = open(fileName).read()
-    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
-    text = re.sub(r"//[^\n]*", " ", text)
-    tokens = re.findall(r'"[^"]*"|[{};()]|[^\s{};()"]+', text)
-    entries = {}
-    depth = 0
-    i = 0
-    while i < len(tokens):
-        tok = tokens[i]
-        if tok == "{":
-            depth += 1
-            i += 1
-        elif tok == "}":
-            depth -= 1
-            i += 1
-        elif tok == ";":
-            i += 1
-        elif i + 1 < len(tokens) and tokens[i + 1] == "{":
-            i += 1                          # a sub-dictionary keyword
-        else:
-            # keyword value ... ;
-            j = i + 1
-            value = []
-            while j < len(tokens) and tokens[j] != ";":
-                if tokens[j] in "{}":
-                    break
-                value.append(tokens[j])
-                j += 1
-            if depth == 0 and value:
-                entries[tok] = " ".join(value)
-            i = j + 1 if j < len(tokens) and tokens[j] == ";" else j
-    return entries
-
-
-def asBool(value):
-    v = str(value).strip().lower()
-    if v in ("yes", "on", "true", "1", "y"):
-        return True
-    if v in ("no", "off", "false", "0", "n", "none"):
-        return False
-    sys.exit("drumGeometry.py: '%s' is not a switch (yes/no)" % value)
-
-
 def parameters(argv):
-    p = dict(DEFAULTS)
-    caseDir = "."
-    args = list(argv)
-    if "-case" in args:
-        i = args.index("-case")
-        caseDir = args[i + 1]
-        del args[i:i + 2]
-    dictFile = os.path.join(caseDir, "system", "drumDict")
-    if os.path.isfile(dictFile):
-        for k, v in readFoamDict(dictFile).items():
-            if k in p:
-                p[k] = v
-    if len(args) % 2:
-        sys.exit("usage: drumGeometry.py [-case dir] [-keyword value ...]")
-    for k, v in zip(args[0::2], args[1::2]):
-        k = k.lstrip("-")
-        if k not in p:
-            sys.exit("drumGeometry.py: unknown parameter '%s' (known: %s)"
-                     % (k, ", ".join(sorted(p))))
-        p[k] = v
-    for k in p:
-        if k == "separatingWalls":
-            p[k] = asBool(p[k])
-        elif k in ("lifters", "nSegments"):
-            p[k] = int(float(p[k]))
-        else:
-            p[k] = float(p[k])
-    return caseDir, p
+    """The case folder, the file of the sketch and the parameters: the
+    defaults, system/drumDict (with what it includes: unknown keywords are
+    an error), the command line"""
+    p = cli.argumentParser(
+        "Parametric geometry of the drum separator from system/drumDict;"
+        " an option -<keyword> <value> overrides the dictionary's entry.")
+    cli.addCase(p)
+    p.add_argument("-plot", metavar="file.png",
+                   help="a sketch of the machine (needs matplotlib)")
+    for k, v in DEFAULTS.items():
+        p.add_argument("-" + k, metavar="value",
+                       help="(default %s)" % v)
+    args = p.parse_args(argv)
+    par = dict(DEFAULTS)
+    dictFile = os.path.join(args.case, "system", "drumDict")
+    try:
+        if os.path.isfile(dictFile):
+            d = dictionary.readDict(dictFile)
+            dictionary.checkKeywords(d, DEFAULTS)
+            for k, v in d.items():
+                if isinstance(v, dict):
+                    raise dictionary.DictionaryError(
+                        "%s: '%s' is a sub-dictionary; the entries of"
+                        " drumDict are 'keyword value;'"
+                        % (d.origin[k], k))
+                par[k] = v
+        for k in DEFAULTS:
+            if getattr(args, k) is not None:
+                par[k] = getattr(args, k)
+        for k in par:
+            if k == "separatingWalls":
+                par[k] = dictionary.switch(par[k], k)
+            elif k in ("lifters", "nSegments"):
+                par[k] = int(float(par[k]))
+            else:
+                par[k] = float(par[k])
+    except (dictionary.DictionaryError, ValueError) as e:
+        cli.fail(str(e))
+    return args, par
 
 
 # -- Geometry primitives --------------------------------------------------------
@@ -264,12 +237,6 @@ def box(lo, hi):
     return extrude([(y0, z0), (y1, z0), (y1, z1), (y0, z1)], x0, x1)
 
 
-def normals(tris):
-    n = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
-    mag = np.linalg.norm(n, axis=1)
-    return n/np.where(mag > 0, mag, 1)[:, None], mag
-
-
 # -- Checks -------------------------------------------------------------------
 
 def checkClosed(name, tris, tol=1e-9):
@@ -305,21 +272,6 @@ def require(ok, message):
 
 
 # -- Output -------------------------------------------------------------------
-
-def writeStl(fileName, solids):
-    """ASCII STL, one 'solid' per (name, triangles)."""
-    with open(fileName, "w") as f:
-        for name, tris in solids:
-            n, _ = normals(tris)
-            f.write("solid %s\n" % name)
-            for t, nn in zip(tris, n):
-                f.write("  facet normal %.9g %.9g %.9g\n" % tuple(nn))
-                f.write("    outer loop\n")
-                for v in t:
-                    f.write("      vertex %.12g %.12g %.12g\n" % tuple(v))
-                f.write("    endloop\n  endfacet\n")
-            f.write("endsolid %s\n" % name)
-
 
 def vec(v):
     return "(%.6g %.6g %.6g)" % tuple(v)
@@ -615,18 +567,9 @@ def pointInPolygon(pts, poly):
 
 
 def writeGeometryDict(fileName, p, g, endTime):
-    banner = (
-        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
-        "| =========                 |                                                 |\n"
-        "| \\\\      /  F ield         | dempsphFoam: DEM-SPH particle solver            |\n"
-        "|  \\\\    /   O peration     | built on OpenFOAM v1912                         |\n"
-        "|   \\\\  /    A nd           |                                                 |\n"
-        "|    \\\\/     M anipulation  |                                                 |\n"
-        "\\*---------------------------------------------------------------------------*/\n"
-    )
     L = []
     w = L.append
-    w(banner)
+    w(dictionary.HEADER)
     w("// Written by drumGeometry.py from system/drumDict: do not edit,"
       " regenerate.\n")
     w("// The case dictionaries #include it and use $:drum.<entry>.\n\n")
@@ -698,9 +641,10 @@ def writeWallsInclude(fileName, p):
 
 
 def endTimeOf(caseDir):
+    """endTime of system/controlDict (with what it includes), 40 without"""
     f = os.path.join(caseDir, "system", "controlDict")
     if os.path.isfile(f):
-        e = readFoamDict(f)
+        e = dictionary.readDict(f)
         if "endTime" in e:
             return float(e["endTime"])
     return 40.0
@@ -773,12 +717,8 @@ def plot(fileName, p, g):
 
 
 def main(argv):
-    plotFile = None
-    if "-plot" in argv:
-        i = argv.index("-plot")
-        plotFile = argv[i + 1]
-        argv = argv[:i] + argv[i + 2:]
-    caseDir, p = parameters(argv)
+    args, p = parameters(argv)
+    caseDir, plotFile = args.case, args.plot
     g, surfaces = build(p)
     triDir = os.path.join(caseDir, "constant", "triSurface")
     os.makedirs(triDir, exist_ok=True)
@@ -787,7 +727,7 @@ def main(argv):
         os.remove(old)
     nTri = 0
     for fileName, solids in surfaces.items():
-        writeStl(os.path.join(triDir, fileName), solids)
+        writeStl(os.path.join(triDir, fileName), solids, precision=12)
         nTri += sum(len(t) for _, t in solids)
     writeGeometryDict(os.path.join(caseDir, "constant", "drumGeometry"), p, g,
                       endTimeOf(caseDir))

@@ -46,7 +46,8 @@
 #         so that a study run in parts (on a machine that is not free for
 #         the hours the ten cases take) can be collected as one table
 #
-#   Needs numpy; matplotlib for the plots (skipped without it).
+#   Needs numpy and the project's python/dempsph package; matplotlib for
+#   the plots (skipped without it).
 # -----------------------------------------------------------------------------
 
 import csv
@@ -56,6 +57,13 @@ import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "..", ".."),
+                                "python"))
+from dempsph import cli, dictionary, postProcessing                 # noqa
+from dempsph.fields import readField, timeDirs                      # noqa
 
 LOGNAME = "massFlow"
 
@@ -70,64 +78,12 @@ FAMILIES = [
 
 # -- Reading ------------------------------------------------------------------
 
-def readDat(fileName):
-    """Column names and rows of one .dat file of a function object."""
-    names = None
-    rows = []
-    with open(fileName) as f:
-        for line in f:
-            if line.startswith("#"):
-                parts = [p.strip() for p in line[1:].split("\t")]
-                if parts and parts[0] == "Time":
-                    names = parts
-                continue
-            if not line.strip():
-                continue
-            rows.append([float(v) for v in line.split()])
-    if names is None and rows:
-        raise RuntimeError("%s: no '# Time' header" % fileName)
-    return names, rows
-
-
 def load(caseDir, which=LOGNAME, fo="massFlow"):
-    """One table of a case, the logs of restarts joined in time order
-    (rows of an earlier log at or after the start of a later one are
-    dropped, as the later run has recomputed them)."""
-    dirs = glob.glob(os.path.join(caseDir, "postProcessing", fo, "*"))
-    logs = []
-    for d in dirs:
-        try:
-            t0 = float(os.path.basename(d))
-        except ValueError:
-            continue
-        # writeFile appends _<time> when a log of that name exists
-        for f in sorted(glob.glob(os.path.join(d, which + "*.dat"))):
-            logs.append((t0, f))
-    if not logs and os.path.isfile(os.path.join(caseDir, which + ".dat")):
-        # An archived case (-archive): the joined log itself
-        logs.append((0.0, os.path.join(caseDir, which + ".dat")))
-    if not logs:
-        raise RuntimeError("no %s logs in %s/postProcessing/%s"
-                           % (which, caseDir, fo))
-    logs.sort()
-    names = None
-    table = []
-    for t0, f in logs:
-        n, rows = readDat(f)
-        if n is None:
-            # Empty: a run that stopped before its first write
-            continue
-        if names is None:
-            names = n
-        elif n != names:
-            raise RuntimeError("%s: columns differ from the first log" % f)
-        if rows:
-            tFirst = rows[0][0]
-            table = [r for r in table if r[0] < tFirst - 1e-12]
-        table += rows
-    data = np.array(table, dtype=float) if table else \
-        np.zeros((0, len(names)))
-    return {name: data[:, i] for i, name in enumerate(names)}
+    """One table of a case, the logs of restarts joined in time order (an
+    archived case, -archive: the joined log itself)"""
+    return postProcessing.table(caseDir, fo, which,
+                                fallback=os.path.join(caseDir,
+                                                      which + ".dat"))
 
 
 def col(d, name, default=None):
@@ -188,36 +144,6 @@ def summary(caseDir):
 
 # -- Particle fields (for snapshots) --------------------------------------------
 
-def readIOField(fileName, nCmpt, dtype="f8"):
-    """An OpenFOAM List/Field file (ASCII or binary) as an array."""
-    raw = open(fileName, "rb").read()
-    head = raw[:raw.index(b"}") + 1].decode("latin-1")
-    binary = "binary" in head.split("format")[1].split(";")[0]
-    pos = raw.index(b"}") + 1
-    # skip the comment line(s), find the count and the opening parenthesis
-    import re
-    m = re.compile(rb"\n\s*(\d+)\s*\n?\s*\(").search(raw, pos)
-    if m is None:
-        m2 = re.compile(rb"\n\s*(\d+)\s*\{").search(raw, pos)
-        if m2:                                   # uniform list n{value}
-            n = int(m2.group(1))
-            val = raw[m2.end():raw.index(b"}", m2.end())].decode()
-            v = [float(x) for x in val.strip("() ").split()]
-            return np.tile(np.array(v), (n, 1)) if nCmpt > 1 else \
-                np.full(n, v[0])
-        raise RuntimeError("%s: no list found" % fileName)
-    n = int(m.group(1))
-    start = m.end()
-    if binary:
-        a = np.frombuffer(raw, dtype=dtype, count=n*nCmpt, offset=start)
-    else:
-        body = raw[start:raw.index(b")\n", start) if nCmpt == 1 else
-                   raw.rindex(b")")].decode()
-        a = np.array(body.replace("(", " ").replace(")", " ").split(),
-                     dtype=float)[:n*nCmpt]
-    return a.reshape(n, nCmpt) if nCmpt > 1 else a
-
-
 def snapshot(caseDir, timeName, out=None):
     """Water, PET and PP of one time folder: the cross-section seen from
     the discharge end and the side view (the paper's snapshots)."""
@@ -225,13 +151,12 @@ def snapshot(caseDir, timeName, out=None):
     if plt is None:
         return
     t = os.path.join(caseDir, timeName)
-    xf = readIOField(os.path.join(t, "fluid", "positions"), 3)
+    xf = readField(os.path.join(t, "fluid", "positions"))
     grains = os.path.join(t, "grains", "positions")
     if os.path.isfile(grains):
-        xg = readIOField(grains, 3)
-        sp = readIOField(os.path.join(t, "grains", "species"), 1,
-                         dtype="i4").astype(int)
-        rho = readIOField(os.path.join(t, "grains", "rho"), 1)
+        xg = readField(grains)
+        sp = readField(os.path.join(t, "grains", "species")).astype(int)
+        rho = readField(os.path.join(t, "grains", "rho"))
     else:
         xg, sp, rho = np.zeros((0, 3)), np.zeros(0, int), np.zeros(0)
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.6))
@@ -246,13 +171,7 @@ def snapshot(caseDir, timeName, out=None):
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
     th = np.linspace(0, 2*np.pi, 200)
-    r0 = 0.2
-    geo = os.path.join(caseDir, "constant", "drumGeometry")
-    if os.path.isfile(geo):
-        for line in open(geo):
-            p = line.split()
-            if len(p) > 1 and p[0] == "radius":
-                r0 = float(p[1].rstrip(";"))
+    r0 = drumGeometryEntry(caseDir, "radius", 0.2)
     a.plot(r0*np.sin(th), r0*np.cos(th), "k", lw=1)
     a.set_xlabel("z (m)")
     a.set_ylabel("y (m)")
@@ -272,24 +191,16 @@ def drumGeometryEntry(caseDir, name, default):
     """A scalar entry of constant/drumGeometry (written by drumGeometry.py)."""
     geo = os.path.join(caseDir, "constant", "drumGeometry")
     if os.path.isfile(geo):
-        for line in open(geo):
-            p = line.split()
-            if len(p) > 1 and p[0] == name:
-                return float(p[1].rstrip(";"))
+        value = dictionary.lookup(dictionary.readDict(geo), "drum/" + name)
+        if value is not None:
+            return dictionary.scalar(value)
     return default
 
 
 def timeNames(caseDir):
     """The time folders of a case that hold the fluid, in time order."""
-    names = [d for d in os.listdir(caseDir)
-             if os.path.isfile(os.path.join(caseDir, d, "fluid", "positions"))]
-    out = []
-    for d in names:
-        try:
-            out.append((float(d), d))
-        except ValueError:
-            pass
-    return [d for _, d in sorted(out)]
+    return [d for _, d in timeDirs(caseDir, os.path.join("fluid",
+                                                         "positions"))]
 
 
 def packing(caseDir, times=None):
@@ -309,10 +220,10 @@ def packing(caseDir, times=None):
     rows = []
     for t in times or timeNames(caseDir):
         d = os.path.join(caseDir, t, "fluid")
-        x = readIOField(os.path.join(d, "positions"), 3)
-        rho = readIOField(os.path.join(d, "rho"), 1)
-        eps = readIOField(os.path.join(d, "eps"), 1)
-        m = readIOField(os.path.join(d, "mass"), 1)
+        x = readField(os.path.join(d, "positions"))
+        rho = readField(os.path.join(d, "rho"))
+        eps = readField(os.path.join(d, "eps"))
+        m = readField(os.path.join(d, "mass"))
         s = (x[:, 0] > 0) & (x[:, 0] < L) & (x[:, 1] < yc)
         rows.append((t, s.sum()*dx**3/V, (rho[s]/eps[s]).mean()/(m[s]/dx**3).mean(), m[s].sum()))
         line = ("t = %s s: %d fluid particles below y = %g m, %.3f per lattice"
@@ -539,7 +450,10 @@ def archive(studyDir, archiveDir):
                 tEnd = table["Time"][-1] if len(table["Time"]) else None
         if tEnd is None:
             continue
-        shutil.copy(os.path.join(d, "system", "drumDict"), out)
+        # The case's parameters (and those Allrun -test set, drumDict.Allrun)
+        for f in ("drumDict", "drumDict.Allrun"):
+            if os.path.isfile(os.path.join(d, "system", f)):
+                shutil.copy(os.path.join(d, "system", f), out)
         with open(os.path.join(out, "wallTime"), "w") as f:
             f.write("%.0f  solver wall time (s), summed over its runs, "
                     "to t = %g s\n" % (wallTime(d), tEnd))
@@ -639,36 +553,41 @@ def study(studyDir, paperFile, resultsDir=None):
 
 
 def main(argv):
-    if argv and argv[0] == "-packing":
-        caseDir = argv[1] if len(argv) > 1 else "."
-        packing(caseDir, argv[2:] or None)
+    p = cli.argumentParser("Results of the drum separator from the massFlow"
+                           " logs (see the head of drumPostProcess.py)")
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("-packing", action="store_true",
+                      help="the pool's particles per lattice volume at the"
+                      " time folders of case (or the times given)")
+    mode.add_argument("-snapshot", metavar="time",
+                      help="water, PET and PP of a time folder")
+    mode.add_argument("-study", metavar="dir", nargs="?", const="study",
+                      help="purity.csv and plots of the cases dir/<label>")
+    mode.add_argument("-archive", nargs=2, metavar=("study", "archive"),
+                      help="the results of the study's cases to archive/")
+    p.add_argument("-label", help="the case's label (default: the folder's"
+                   " name)")
+    p.add_argument("-paper", metavar="file.csv", help="the paper's purities")
+    p.add_argument("-results", metavar="archive",
+                   help="with -study: the cases that dir lacks from here")
+    cli.addCase(p, positional=True)
+    p.add_argument("times", nargs="*", help="with -packing: the times")
+    args = p.parse_args(argv)
+    if args.times and not args.packing:
+        p.error("times are for -packing only")
+    if args.packing:
+        packing(args.case, args.times or None)
         return
-    if argv and argv[0] == "-snapshot":
-        caseDir = argv[2] if len(argv) > 2 else "."
-        snapshot(caseDir, argv[1])
+    if args.snapshot:
+        snapshot(args.case, args.snapshot)
         return
-    if argv and argv[0] == "-study":
-        studyDir = argv[1] if len(argv) > 1 else "study"
-        paperFile, resultsDir = None, None
-        if "-paper" in argv:
-            paperFile = argv[argv.index("-paper") + 1]
-        if "-results" in argv:
-            resultsDir = argv[argv.index("-results") + 1]
-        study(studyDir, paperFile, resultsDir)
+    if args.study:
+        study(args.study, args.paper, args.results)
         return
-    if argv and argv[0] == "-archive":
-        if len(argv) != 3:
-            raise SystemExit("usage: drumPostProcess.py -archive <study> <archive>")
-        archive(argv[1], argv[2])
+    if args.archive:
+        archive(*args.archive)
         return
-    label, paperFile = None, None
-    while len(argv) > 1 and argv[0] in ("-label", "-paper"):
-        if argv[0] == "-label":
-            label = argv[1]
-        else:
-            paperFile = argv[1]
-        argv = argv[2:]
-    caseDir = argv[0] if argv else "."
+    label, paperFile, caseDir = args.label, args.paper, args.case
     s = summary(caseDir)
     print("drumPostProcess: %s at t = %g s" % (caseDir, s["time"]))
     for sp in ("PET", "PP", "water"):
