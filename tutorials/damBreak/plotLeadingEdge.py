@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Surge front of the dam break against Martin & Moyce (1952).
 
 Reads postProcessing/leadingEdge/<startTime>/sphLeadingEdge.dat (time,
@@ -14,21 +14,26 @@ T = (t - t0) sqrt(2 g/a) with the experiment:
 Prints the deviation (Z_sph - Z_exp)/Z_exp at T = 1, 2 and 2.5 against
 both digitisations.  Exit status 0; 2 if the data are missing.
 """
-import glob
 import os
-import re
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "..", ".."),
+                                "python"))
+from dempsph import cli, dictionary, postProcessing         # noqa: E402
 
 a = 0.2                         # column width, m (constant/sphProperties)
 g = 9.81
 
 
 def gateTime():
-    text = open("constant/wallProperties").read()
-    gate = text[text.index("gate"):]
-    return float(re.search(r"removeAt\s+([0-9.eE+-]+)\s*;", gate).group(1))
+    """removeAt of the gate (constant/wallProperties, with what it
+    includes)"""
+    walls = dictionary.readDict("constant/wallProperties")
+    return dictionary.scalar(dictionary.lookup(walls, "walls/gate/removeAt"))
 
 
 def reference():
@@ -50,12 +55,11 @@ def reference():
 
 
 def main():
-    files = sorted(glob.glob("postProcessing/leadingEdge/*/sphLeadingEdge.dat"))
-    if not files:
+    cli.argumentParser(__doc__).parse_args()
+    data = postProcessing.stacked(".", "leadingEdge", "sphLeadingEdge")
+    if data is None:
         print("plotLeadingEdge: no postProcessing/leadingEdge data")
         return 2
-    data = np.vstack([np.loadtxt(f, comments="#", ndmin=2) for f in files])
-    data = data[np.argsort(data[:, 0])]
     t0 = gateTime()
     T = (data[:, 0] - t0)*np.sqrt(2*g/a)
     Z = data[:, 1]/a
@@ -142,12 +146,10 @@ def main():
 
 
 def dxLabel():
-    m = re.search(r"^dx\s+([0-9.eE+-]+)\s*;", open("constant/sphProperties").read(),
-                  re.M)
-    if not m:
+    dx = dictionary.readDict("constant/sphProperties").get("dx")
+    if dx is None:
         return "?"
-    dx = float(m.group(1))
-    return "a/%g" % round(a/dx)
+    return "a/%g" % round(a/dictionary.scalar(dx))
 
 
 if __name__ == "__main__":
