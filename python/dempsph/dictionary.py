@@ -111,7 +111,7 @@ def _merge(d, key, value, fileName):
     d.origin[key] = fileName
 
 
-def _parse(toks, i, d, fileName, depth):
+def _parse(toks, i, d, fileName, depth, includes=True):
     """Entries from toks[i] into d until the closing brace; the index
     after it"""
     while i < len(toks):
@@ -125,7 +125,9 @@ def _parse(toks, i, d, fileName, depth):
             continue
         if t in ("#include", "#includeIfPresent", "#sinclude"):
             name = _includeName(toks[i + 1], fileName)
-            if os.path.isfile(name):
+            if not includes:
+                pass
+            elif os.path.isfile(name):
                 _readInto(name, d)
             elif t == "#include":
                 raise DictionaryError("%s: cannot open #include %s"
@@ -134,7 +136,7 @@ def _parse(toks, i, d, fileName, depth):
             continue
         if i + 1 < len(toks) and toks[i + 1] == "{":
             sub = FoamDict(t)
-            i = _parse(toks, i + 2, sub, fileName, depth + 1)
+            i = _parse(toks, i + 2, sub, fileName, depth + 1, includes)
             for k in sub:
                 sub.origin.setdefault(k, fileName)
             _merge(d, t.strip('"'), sub, fileName)
@@ -160,18 +162,19 @@ def _parse(toks, i, d, fileName, depth):
     return i
 
 
-def _readInto(fileName, d):
+def _readInto(fileName, d, includes=True):
     with open(fileName) as f:
         toks = tokens(f.read())
-    _parse(toks, 0, d, fileName, 0)
+    _parse(toks, 0, d, fileName, 0, includes)
 
 
-def readDict(fileName, header=False):
-    """The entries of a dictionary file (FoamFile left out unless header)"""
+def readDict(fileName, header=False, includes=True):
+    """The entries of a dictionary file (FoamFile left out unless header;
+    the files it includes left out unless includes)"""
     if not os.path.isfile(fileName):
         raise DictionaryError("cannot open %s" % fileName)
     d = FoamDict(fileName)
-    _readInto(fileName, d)
+    _readInto(fileName, d, includes)
     if not header:
         d.pop("FoamFile", None)
         d.origin.pop("FoamFile", None)
