@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Packing fraction of the poured beads against time (tutorial demPacking).
 
 Reads <time>/grains/{positions,d} of every time folder of the case, takes
@@ -15,25 +15,12 @@ import sys
 
 import numpy as np
 
-
-def read_field(path):
-    """An OpenFOAM ASCII list (scalar or vector, 'N(...)' or 'N{v}')."""
-    text = open(path).read()
-    # Drop comments and the FoamFile header
-    text = re.sub(r"//.*", "", text)
-    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
-    text = re.sub(r"FoamFile\s*\{.*?\}", "", text, flags=re.S)
-    m = re.search(r"(\d+)\s*([({])", text)
-    if not m:
-        return np.zeros(0)
-    n = int(m.group(1))
-    if m.group(2) == "{":
-        value = text[m.end():text.index("}", m.end())]
-        nums = [float(v) for v in value.replace("(", " ").replace(")", " ").split()]
-        return np.tile(np.array(nums), (n, 1)).squeeze()
-    body = text[m.end():text.rindex(")")]
-    nums = np.array(body.replace("(", " ").replace(")", " ").split(), float)
-    return nums.reshape(n, -1).squeeze() if n else np.zeros(0)
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "..", ".."),
+                                "python"))
+from dempsph import cli                                     # noqa: E402
+from dempsph.fields import readField, timeDirs              # noqa: E402
 
 
 def solid_fraction(x, d, lo, hi, n_samples=400, seed=0):
@@ -54,23 +41,17 @@ def solid_fraction(x, d, lo, hi, n_samples=400, seed=0):
 
 
 def main():
-    case = sys.argv[1] if len(sys.argv) > 1 else "."
+    p = cli.argumentParser(__doc__)
+    cli.addCase(p, positional=True)
+    case = p.parse_args().case
     L = 0.04                                     # box width (box.stl)
-    times = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if os.path.isfile(os.path.join(case, name, "grains", "positions")):
-            times.append((t, name))
-    times.sort()
+    times = timeDirs(case, os.path.join("grains", "positions"))
     if not times:
         sys.exit("packingFraction.py: no time folders with grains")
 
     # Bed height at the end: the mean height of the top layer
-    x_end = read_field(os.path.join(case, times[-1][1], "grains", "positions"))
-    d_end = read_field(os.path.join(case, times[-1][1], "grains", "d"))
+    x_end = readField(os.path.join(case, times[-1][1], "grains", "positions"))
+    d_end = readField(os.path.join(case, times[-1][1], "grains", "d"))
     dm = float(np.mean(d_end))
     top = float(np.percentile(x_end[:, 2], 98)) if len(x_end) else 0.0
     # Measurement box: three diameters from the side walls, two from the
@@ -84,8 +65,8 @@ def main():
 
     rows = []
     for t, name in times:
-        x = read_field(os.path.join(case, name, "grains", "positions"))
-        d = read_field(os.path.join(case, name, "grains", "d"))
+        x = readField(os.path.join(case, name, "grains", "positions"))
+        d = readField(os.path.join(case, name, "grains", "d"))
         if x.size == 0:
             rows.append((t, 0, 0.0))
             continue
