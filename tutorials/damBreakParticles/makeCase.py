@@ -24,69 +24,16 @@ Three cases are written:
 """
 import math
 import os
-import re
+import sys
 
-HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
-| =========                 |                                                 |
-| \\\\      /  F ield         | dempsphFoam: DEM-SPH particle solver            |
-|  \\\\    /   O peration     | built on OpenFOAM v1912                         |
-|   \\\\  /    A nd           |                                                 |
-|    \\\\/     M anipulation  |                                                 |
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{
-    version     2.0;
-    format      ascii;
-    class       %s;
-    location    "%s";
-    object      %s;
-}
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-"""
-
-
-def write_dict(path, body, cls="dictionary"):
-    """An OpenFOAM dictionary file with the usual header"""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        f.write(HEADER % (cls, os.path.basename(os.path.dirname(path)),
-                          os.path.basename(path)))
-        f.write(body)
-        f.write("\n// ****************************************************"
-                "********************* //\n")
-
-
-def write_stl(path, name, quads):
-    """ASCII STL of quadrilaterals (two triangles each)"""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        f.write("solid %s\n" % name)
-        for a, b, c, d in quads:
-            for tri in ((a, b, c), (a, c, d)):
-                f.write("  facet normal 0 0 0\n    outer loop\n")
-                for v in tri:
-                    f.write("      vertex %.9g %.9g %.9g\n" % tuple(v))
-                f.write("    endloop\n  endfacet\n")
-        f.write("endsolid %s\n" % name)
-
-
-def open_box_stl(path, name, hi):
-    """Box [0, hi] without its top face (z up)"""
-    x1, y1, z1 = hi
-    write_stl(path, name, [
-        ((0, 0, 0), (0, y1, 0), (x1, y1, 0), (x1, 0, 0)),      # bottom
-        ((0, 0, 0), (x1, 0, 0), (x1, 0, z1), (0, 0, z1)),      # y = 0
-        ((0, y1, 0), (0, y1, z1), (x1, y1, z1), (x1, y1, 0)),  # y = y1
-        ((0, 0, 0), (0, 0, z1), (0, y1, z1), (0, y1, 0)),      # x = 0
-        ((x1, 0, 0), (x1, y1, 0), (x1, y1, z1), (x1, 0, z1)),  # x = x1
-    ])
-
-
-def plate_x_stl(path, name, x, y0, y1, z0, z1):
-    """Rectangle in the plane x = const"""
-    write_stl(path, name, [((x, y0, z0), (x, y1, z0), (x, y1, z1),
-                            (x, y0, z1))])
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "..", ".."),
+                                "python"))
+from dempsph import cli                                     # noqa: E402
+from dempsph.dictionary import writeDict as write_dict      # noqa: E402
+from dempsph.fields import grainsAtRest                     # noqa: E402
+from dempsph.stl import box, plateX, writeStl               # noqa: E402
 
 
 TANK = (0.20, 0.10, 0.15)
@@ -109,9 +56,11 @@ G = 9.81
 
 def geometry(case):
     tri = os.path.join(case, "constant", "triSurface")
-    open_box_stl(os.path.join(tri, "tank.stl"), "tank", TANK)
-    plate_x_stl(os.path.join(tri, "gate.stl"), "gate", GATE_X, -0.01,
-                TANK[1] + 0.01, 0, TANK[2] + 0.01)
+    writeStl(os.path.join(tri, "tank.stl"),
+             [("tank", box((0, 0, 0), TANK, openTop=True))])
+    writeStl(os.path.join(tri, "gate.stl"),
+             [("gate", plateX(GATE_X, -0.01, TANK[1] + 0.01, 0,
+                              TANK[2] + 0.01))])
 
 
 def common(case, endTime, writeInterval, functions):
@@ -139,6 +88,10 @@ functions
 {
 %s
 }
+
+// The quick mode's endTime and writeInterval (Allrun -test; Allclean
+// removes it)
+#includeIfPresent "controlDict.Allrun"
 """ % (endTime, writeInterval, functions))
     write_dict(c("constant", "g"), """\
 dimensions      [0 1 -2 0 0 0 0];
@@ -290,34 +243,13 @@ def main():
         walls(case, not s)
 
 
-def grains_at_rest(src, dst):
-    """Copy the grains' restart fields of the time folder src to dst (a
-    0/grains folder) with zero velocities and spins: the start of a mixture
-    at rest (contact springs restart from zero)"""
-    os.makedirs(dst, exist_ok=True)
-    loc = os.path.basename(os.path.dirname(os.path.abspath(src + "/")))
-    n = None
-    for f in sorted(os.listdir(src)):
-        with open(os.path.join(src, f)) as fi:
-            text = fi.read()
-        text = text.replace('"%s/grains"' % loc, '"0/grains"')
-        with open(os.path.join(dst, f), "w") as fo:
-            fo.write(text)
-        if f == "d":
-            # the count: "N{d}" (uniform) or "N (...)", after the header
-            body = text[text.index("}") + 1:]
-            n = int(re.search(r"^\s*(\d+)\s*[{(]?", body, re.M).group(1))
-    for f in ("U", "omega"):
-        write_dict(os.path.join(dst, f), "%d\n(\n%s)\n" % (n, "(0 0 0)\n"*n),
-                   cls="vectorField")
-    for f in os.listdir(dst):
-        if f not in ("positions", "d", "rho", "species", "id", "U", "omega"):
-            os.remove(os.path.join(dst, f))
-
-
 if __name__ == "__main__":
-    import sys
-    if len(sys.argv) == 4 and sys.argv[1] == "-grainsAtRest":
-        grains_at_rest(sys.argv[2], sys.argv[3])
+    p = cli.argumentParser(__doc__)
+    p.add_argument("-grainsAtRest", nargs=2, metavar=("src", "dst"),
+                   help="the grains of the time folder src (pour/<time>/"
+                   "grains) as a bed at rest in dst (settle/0/grains)")
+    args = p.parse_args()
+    if args.grainsAtRest:
+        grainsAtRest(*args.grainsAtRest)
     else:
         main()

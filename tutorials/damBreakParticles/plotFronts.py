@@ -16,34 +16,20 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "..", ".."),
+                                "python"))
+from dempsph import cli, postProcessing                     # noqa: E402
+from dempsph.fields import readField, timeDirs              # noqa: E402
+
 
 def load(name):
-    d = os.path.join("postProcessing", name)
-    if not os.path.isdir(d):
-        sys.exit("no %s: did the dam break run with its function objects?" % d)
-    rows = []
-    for sub in sorted(os.listdir(d), key=float):
-        f = os.path.join(d, sub, "particleFront.dat")
-        if os.path.isfile(f):
-            rows.append(np.loadtxt(f, comments="#", ndmin=2))
-    a = np.vstack(rows)
-    return a[np.argsort(a[:, 0])]
-
-
-def readField(path):
-    """Values of an OpenFOAM ascii list file (scalars, or vectors as rows)"""
-    txt = open(path).read()
-    body = re.sub(r"//.*", "", txt[txt.find("}", txt.find("FoamFile")) + 1:])
-    uni = re.search(r"(\d+)\s*\{([^}]*)\}", body)
-    if uni and (not re.search(r"\d+\s*\(", body)
-                or uni.start() < re.search(r"\d+\s*\(", body).start()):
-        return np.full(int(uni.group(1)), float(uni.group(2)))
-    m = re.search(r"(\d+)\s*\(", body)
-    n = int(m.group(1))
-    vals = np.array(body[m.end():].replace("(", " ").replace(")", " ")
-                    .split(), dtype=float)
-    k = len(vals)//n if n else 1
-    return vals[:n*k].reshape(n, k) if k > 1 else vals[:n]
+    a = postProcessing.stacked(".", name, "particleFront")
+    if a is None:
+        sys.exit("no postProcessing/%s: did the dam break run with its"
+                 " function objects?" % name)
+    return a
 
 
 def summary(w, g, gateX=0.05, endX=0.2):
@@ -61,9 +47,7 @@ def summary(w, g, gateX=0.05, endX=0.2):
               % (name, 100*(endX - 0.005),
                  "%.3f s" % at[0] if len(at) else "(not reached)",
                  "%.2f m/s" % (0.1/(t16 - t6)) if t16 > t6 > 0 else "-"))
-    times = sorted((d for d in os.listdir(".")
-                    if re.match(r"^[0-9.e+-]+$", d) and os.path.isdir(d)
-                    and os.path.isdir(os.path.join(d, "grains"))), key=float)
+    times = [d for _, d in timeDirs(".", "grains")]
     print("\n  t (s)   beads past the gate   water past the gate")
     for d in times:
         xg = readField(os.path.join(d, "grains", "positions"))
@@ -97,6 +81,7 @@ def summary(w, g, gateX=0.05, endX=0.2):
 
 
 def main():
+    cli.argumentParser(__doc__).parse_args()
     w = load("fluidFront")
     g = load("grainsFront")
     t = w[:, 0]
