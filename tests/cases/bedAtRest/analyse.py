@@ -44,10 +44,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "couplingTools"))
-sys.path.insert(0, here)
-from caseTools import read_field, time_dirs  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from dempsph.fields import readField, timeDirs  # noqa: E402
 import setupCase as sc  # noqa: E402
 
 GRAIN_DISP99 = 0.05     # 99 % quantile of the displacements / d
@@ -60,29 +62,29 @@ F_TOL = 0.01            # interaction force against buoyancy
 
 
 def main(case):
-    times = [(t, n) for t, n in time_dirs(case)
+    times = [(t, n) for t, n in timeDirs(case)
              if os.path.isfile(os.path.join(case, n, "grains", "positions"))]
     t0, n0 = times[0]
     t1, n1 = times[-1]
     if t1 < sc.T_WET - 1e-9:
         print("FAIL run ended at %g < %g" % (t1, sc.T_WET))
         return 1
-    x0 = read_field(os.path.join(case, n0, "grains", "positions"))
-    i0 = read_field(os.path.join(case, n0, "grains", "id")).astype(int)
-    x1 = read_field(os.path.join(case, n1, "grains", "positions"))
-    i1 = read_field(os.path.join(case, n1, "grains", "id")).astype(int)
-    U1 = read_field(os.path.join(case, n1, "grains", "U"))
-    d1 = read_field(os.path.join(case, n1, "grains", "d"))
+    x0 = readField(os.path.join(case, n0, "grains", "positions"))
+    i0 = readField(os.path.join(case, n0, "grains", "id")).astype(int)
+    x1 = readField(os.path.join(case, n1, "grains", "positions"))
+    i1 = readField(os.path.join(case, n1, "grains", "id")).astype(int)
+    U1 = readField(os.path.join(case, n1, "grains", "U"))
+    d1 = readField(os.path.join(case, n1, "grains", "d"))
     start = dict(zip(i0, x0))
     disp = np.array([np.linalg.norm(x1[k] - start[i]) for k, i in
                      enumerate(i1)])
     speed = np.linalg.norm(U1, axis=1).mean()
 
-    xf = read_field(os.path.join(case, n1, "fluid", "positions"))
-    pf = read_field(os.path.join(case, n1, "fluid", "p"))
-    uf = np.linalg.norm(read_field(os.path.join(case, n1, "fluid", "U")),
+    xf = readField(os.path.join(case, n1, "fluid", "positions"))
+    pf = readField(os.path.join(case, n1, "fluid", "p"))
+    uf = np.linalg.norm(readField(os.path.join(case, n1, "fluid", "U")),
                         axis=1)
-    ef = read_field(os.path.join(case, n1, "fluid", "eps"))
+    ef = readField(os.path.join(case, n1, "fluid", "eps"))
     level = xf[:, 2].max() + 0.5*sc.DX
     h = sc.H_SPH
     fit = ((xf[:, 0] > 2*h) & (xf[:, 0] < sc.L - 2*h)
@@ -102,7 +104,7 @@ def main(case):
     uMean = uf.mean()
     uBed = uf[inBed].mean() if inBed.any() else 0.0
 
-    F = read_field(os.path.join(case, n1, "coupling", "Fint"))
+    F = readField(os.path.join(case, n1, "coupling", "Fint"))
     Fz = F[:, 2].sum()
     B = sc.RHO0*sc.G*Vg.sum()
 

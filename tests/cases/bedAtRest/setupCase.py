@@ -22,9 +22,13 @@ import os
 import sys
 
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "couplingTools"))
-from caseTools import write_dict, box_stl, read_field, time_dirs  # noqa
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+from dempsph.dictionary import writeDict  # noqa: E402
+from dempsph.fields import grainsAtRest, readField, latestTime  # noqa: E402
+from dempsph.stl import box, writeStl  # noqa: E402
 
 H_SPH = 0.004           # smoothing length
 DX = H_SPH/1.3
@@ -47,7 +51,7 @@ T_SETTLE = 0.1          # of which the fluid is damped
 
 def common(case, endTime, writeInterval, pour):
     c = lambda *p: os.path.join(case, *p)
-    write_dict(c("system", "controlDict"), """\
+    writeDict(c("system", "controlDict"), """\
 application     dempsphFoam;
 startFrom       latestTime;
 startTime       0;
@@ -67,13 +71,13 @@ adjustTimeStep  yes;
 maxDeltaT       1e-3;
 functions       {}
 """ % (endTime, writeInterval))
-    write_dict(c("constant", "g"), """\
+    writeDict(c("constant", "g"), """\
 dimensions      [0 1 -2 0 0 0 0];
 value           (0 0 -%g);
 """ % G, cls="uniformDimensionedVectorField")
-    box_stl(c("constant", "triSurface", "tank.stl"), "tank", (0, 0, 0),
-            (L, L, 2*H), open_top=True)
-    write_dict(c("constant", "wallProperties"), """\
+    writeStl(c("constant", "triSurface", "tank.stl"),
+             [("tank", box((0, 0, 0), (L, L, 2*H), openTop=True))])
+    writeDict(c("constant", "wallProperties"), """\
 walls
 {
     tank
@@ -98,7 +102,7 @@ injection
 }
 """ % (0.5*D, 0.5*D, 0.5*D, L - 0.5*D, L - 0.5*D, 2*H - 0.5*D, D, D,
        (N_GRAINS - 0.5)*RHO_P*math.pi/6*D**3)
-    write_dict(c("constant", "demProperties"), """\
+    writeDict(c("constant", "demProperties"), """\
 normalModel         hertz;
 dampingModel        tsuji;
 tangentialModel     mindlin;
@@ -116,32 +120,21 @@ def bed(case):
 
 
 def fluid(case, bedCase):
-    t, name = [tn for tn in time_dirs(bedCase)
-               if os.path.isdir(os.path.join(bedCase, tn[1], "grains"))][-1]
+    name = latestTime(bedCase, "grains")
     src = os.path.join(bedCase, name, "grains")
-    xg = read_field(os.path.join(src, "positions")).reshape(-1, 3)
-    dg = read_field(os.path.join(src, "d"))
-    ng = len(dg)
+    xg = readField(os.path.join(src, "positions")).reshape(-1, 3)
 
     common(case, T_WET, 0.02, False)
     c = lambda *p: os.path.join(case, *p)
 
     # Grains at rest from t = 0 (contact springs restart from zero)
-    g0 = c("0", "grains")
-    os.makedirs(g0, exist_ok=True)
-    for f in ("positions", "d", "rho", "species", "id"):
-        with open(os.path.join(src, f)) as fi, \
-                open(os.path.join(g0, f), "w") as fo:
-            fo.write(fi.read().replace('"%s/' % name, '"0/'))
-    vec0 = "%d\n(\n%s)\n" % (ng, "(0 0 0)\n"*ng)
-    for f in ("U", "omega"):
-        write_dict(os.path.join(g0, f), vec0, cls="vectorField")
+    ng = grainsAtRest(src, c("0", "grains"))
 
     # Fluid lattice through bed and water, scaled by the grains' fluid
     # fraction at the start (initialFluid fluidFractionFromGrains): uniform
     # volume V = dx^3, m_a = eps_a rho0 dx^3, rhoBar_a = eps_a rho(p) with
     # the pure-fluid hydrostatic p = rho0 g (H - z)
-    write_dict(c("constant", "sphProperties"), """\
+    writeDict(c("constant", "sphProperties"), """\
 kernel          cubicSpline;
 dx              %.15g;
 hdx             1.3;
@@ -167,7 +160,7 @@ initialFluid
 // mixtures settle; the check is on the undamped rest of the run
 damping         { endTime %g; timeScale 0.01; }
 """ % (DX, RHO0, C, 5*G*H, PRESSURE, L, L, H, T_SETTLE))
-    write_dict(c("constant", "couplingProperties"), """\
+    writeDict(c("constant", "couplingProperties"), """\
 dragModel       diFelice;
 epsMin          %g;
 """ % EPS_MIN)

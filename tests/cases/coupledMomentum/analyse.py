@@ -32,10 +32,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "couplingTools"))
-sys.path.insert(0, here)
-from caseTools import read_field, time_dirs  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from dempsph.fields import readField, timeDirs  # noqa: E402
 import setupCase as sc  # noqa: E402
 
 G = np.array([0, 0, -9.81])
@@ -43,28 +45,28 @@ G = np.array([0, 0, -9.81])
 
 def state(case, name):
     d = os.path.join(case, name)
-    mf = read_field(os.path.join(d, "fluid", "mass"))
-    Uf = read_field(os.path.join(d, "fluid", "U"))
-    dg = read_field(os.path.join(d, "grains", "d"))
-    rg = read_field(os.path.join(d, "grains", "rho"))
-    Ug = read_field(os.path.join(d, "grains", "U")).reshape(-1, 3)
-    ig = read_field(os.path.join(d, "grains", "id")).astype(int)
+    mf = readField(os.path.join(d, "fluid", "mass"))
+    Uf = readField(os.path.join(d, "fluid", "U"))
+    dg = readField(os.path.join(d, "grains", "d"))
+    rg = readField(os.path.join(d, "grains", "rho"))
+    Ug = readField(os.path.join(d, "grains", "U")).reshape(-1, 3)
+    ig = readField(os.path.join(d, "grains", "id")).astype(int)
     mg = rg*math.pi/6*dg**3
     # Lag of the fluid's half kicks (see above)
-    F = read_field(os.path.join(d, "coupling", "Fint")).reshape(-1, 3)
+    F = readField(os.path.join(d, "coupling", "Fint")).reshape(-1, 3)
     dt = None
     with open(os.path.join(d, "uniform", "time")) as f:
         for line in f:
             if line.split()[:1] == ["deltaT"]:
                 dt = float(line.split()[1].rstrip(";"))
     lag = 0.5*dt*F.sum(axis=0)
-    rhoRatio = (read_field(os.path.join(d, "fluid", "rho"))
-                /(read_field(os.path.join(d, "fluid", "eps"))*sc.RHO0))
+    rhoRatio = (readField(os.path.join(d, "fluid", "rho"))
+                /(readField(os.path.join(d, "fluid", "eps"))*sc.RHO0))
     return mf, Uf, mg, Ug, ig, lag, rhoRatio
 
 
 def main(case):
-    times = [(t, n) for t, n in time_dirs(case)
+    times = [(t, n) for t, n in timeDirs(case)
              if os.path.isfile(os.path.join(case, n, "fluid", "U"))
              and os.path.isfile(os.path.join(case, n, "grains", "U"))]
     if len(times) < 3:

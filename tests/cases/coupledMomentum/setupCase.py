@@ -12,9 +12,11 @@ only.
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "..", "couplingTools"))
-from caseTools import write_dict  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+from dempsph.dictionary import writeDict  # noqa: E402
 
 H = 0.005
 DX = H/1.3
@@ -31,7 +33,7 @@ RHO0 = 1000.0
 def main(case):
     c = lambda *p: os.path.join(case, *p)
 
-    write_dict(c("system", "controlDict"), """\
+    writeDict(c("system", "controlDict"), """\
 application     dempsphFoam;
 startFrom       startTime;
 startTime       0;
@@ -52,12 +54,12 @@ maxDeltaT       1e-3;
 functions       {}
 """ % T_END)
 
-    write_dict(c("constant", "g"), """\
+    writeDict(c("constant", "g"), """\
 dimensions      [0 1 -2 0 0 0 0];
 value           (0 0 -9.81);
 """, cls="uniformDimensionedVectorField")
 
-    write_dict(c("constant", "sphProperties"), """\
+    writeDict(c("constant", "sphProperties"), """\
 kernel          cubicSpline;
 dx              %.15g;
 hdx             1.3;
@@ -79,7 +81,7 @@ initialFluid
 """ % (DX, RHO0, *(3*[(N + 0.25)*DX])))
 
     m = 0.5*DX
-    write_dict(c("constant", "demProperties"), """\
+    writeDict(c("constant", "demProperties"), """\
 normalModel         hertz;
 dampingModel        tsuji;
 tangentialModel     mindlin;
@@ -103,7 +105,7 @@ injection
 """ % (RHO_GRAIN, m, m, m, L - m, L - m, L - m, D_GRAIN, D_GRAIN, *U_GRAIN,
        (N_GRAINS - 0.5)*RHO_GRAIN*3.141592653589793/6*D_GRAIN**3))
 
-    write_dict(c("constant", "couplingProperties"), """\
+    writeDict(c("constant", "couplingProperties"), """\
 dragModel       diFelice;
 """)
 

@@ -7,9 +7,11 @@
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "..", "couplingTools"))
-from caseTools import read_field  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+from dempsph.fields import readField  # noqa: E402
 
 T0, T = "0.01", "0.05"
 G = -9.81
@@ -28,9 +30,9 @@ def main(every, a, b):
     for cloud in ("fluid", "grains"):
         def state(case):
             d = os.path.join(case, T, cloud)
-            order = np.argsort(read_field(os.path.join(d, "id")))
-            return (read_field(os.path.join(d, "positions"))[order],
-                    read_field(os.path.join(d, "U"))[order])
+            order = np.argsort(readField(os.path.join(d, "id")))
+            return (readField(os.path.join(d, "positions"))[order],
+                    readField(os.path.join(d, "U"))[order])
         (xa, ua), (xb, ub) = state(a), state(b)
         if xa.shape != xb.shape:
             print("FAIL %s: %d particles after the restart, %d without" % (
@@ -45,8 +47,8 @@ def main(every, a, b):
 
     # The beads' velocity change from the fluid between T0 and T
     def change(case):
-        v0 = read_field(os.path.join(case, T0, "grains", "U"))
-        v1 = read_field(os.path.join(case, T, "grains", "U"))
+        v0 = readField(os.path.join(case, T0, "grains", "U"))
+        v1 = readField(os.path.join(case, T, "grains", "U"))
         d = v1 - v0
         d[:, 2] -= G*(float(T) - float(T0))
         return d.mean(axis=0)

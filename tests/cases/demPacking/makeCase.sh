@@ -3,7 +3,8 @@
 # Sourced by the demPacking and demRestart case tests: writes, in the current
 # folder, a case of about 390 glass beads (d = 2.7 mm, E = 100 MPa, e = 0.9,
 # mu = 0.2, rolling resistance 0.005) dropped as one chunk into an open box
-# of STL walls (30 x 30 x 40 mm).  Needs $PYTHON (with numpy).
+# of STL walls (30 x 30 x 40 mm).  Needs lib/caseFunctions ($PY and the
+# package python/dempsph).
 #------------------------------------------------------------------------------
 mkdir -p system constant/triSurface
 
@@ -12,21 +13,9 @@ header()
     echo "FoamFile { version 2.0; format ascii; class $1; object $2; }"
 }
 
-# Open box 20 x 20 x 40 mm
-"$PYTHON" - <<'PYEOF'
-L, H = 0.03, 0.04
-c = [(0,0,0),(L,0,0),(L,L,0),(0,L,0),(0,0,H),(L,0,H),(L,L,H),(0,L,H)]
-quads = [(0,3,2,1),(0,1,5,4),(2,3,7,6),(1,2,6,5),(0,4,7,3)]
-with open("constant/triSurface/box.stl", "w") as f:
-    f.write("solid box\n")
-    for q in quads:
-        for t in ((q[0],q[1],q[2]),(q[0],q[2],q[3])):
-            f.write("facet normal 0 0 0\nouter loop\n")
-            for i in t:
-                f.write("vertex %g %g %g\n" % c[i])
-            f.write("endloop\nendfacet\n")
-    f.write("endsolid box\n")
-PYEOF
+# Open box 30 x 30 x 40 mm
+"$PY" -m dempsph.stl box constant/triSurface/box.stl 0 0 0 0.03 0.03 0.04 box \
+    -openTop || exit 1
 
 { header dictionary controlDict; cat <<'DICT'
 application dempsphFoam; startFrom latestTime; startTime 0; stopAt endTime;

@@ -1,17 +1,22 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Checks of tests/cases/drumMassBalance: check.py <caseA> <caseB>
 (A: uninterrupted run, B: restarted from 0.3 s)."""
 
 import math
 import os
-import subprocess
 import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+from dempsph import dictionary, postProcessing  # noqa: E402
+
 A, B = sys.argv[1], sys.argv[2]
 sys.path.insert(0, A)
-import drumPostProcess as dpp        # the tutorial's reader
+import drumPostProcess as dpp        # noqa: E402 (the tutorial's summary)
 
 failures = []
 
@@ -37,8 +42,8 @@ def slots(d, s):
     return out
 
 
-m = dpp.load(A)
-n = dpp.load(A, which="counts")
+m = postProcessing.table(A, "massFlow")
+n = postProcessing.table(A, "massFlow", "counts")
 t = m["Time"]
 print("logged rows: %d, t = %g .. %g s" % (len(t), t[0], t[-1]))
 check(len(t) >= 20, "at least 20 logged rows (got %d)" % len(t))
@@ -96,15 +101,10 @@ if check(pk == ["purity_PET_SRZ"], "one purity column purity_PET_SRZ"):
           % (s["purity_percent"], last))
 
 # The feed: water by the chunk schedule, grains by the solid rate
-geo = {}
-with open(os.path.join(A, "constant", "drumGeometry")) as f:
-    for line in f:
-        p = line.split()
-        if len(p) >= 2 and p[1].endswith(";"):
-            try:
-                geo[p[0]] = float(p[1].rstrip(";"))
-            except ValueError:
-                pass
+geo = {k: float(v) for k, v in dictionary.readDict(
+    os.path.join(A, "constant", "drumGeometry"))["drum"].items()
+    if k in ("dx", "waterFeedRate", "feedStart", "feedInterval",
+             "solidChunkMass")}
 dx, Q, t0, dt = geo["dx"], geo["waterFeedRate"], geo["feedStart"], \
     geo["feedInterval"]
 mSolid = geo["solidChunkMass"]
@@ -126,8 +126,8 @@ check(vPet > 0 and abs(vPet - vPp) <= vGrain + 0.05*max(vPet, vPp),
       "PET and PP fed in equal volumes (%.4g and %.4g cm3)" % (vPet, vPp))
 
 # Restart: the same rows after 0.3 s
-mb = dpp.load(B)
-nb = dpp.load(B, which="counts")
+mb = postProcessing.table(B, "massFlow")
+nb = postProcessing.table(B, "massFlow", "counts")
 tb = mb["Time"]
 check(len(tb) > 0 and tb[0] > 0.3 - 1e-9, "the restart logs from 0.3 s on")
 common = [i for i, ti in enumerate(t) if ti > 0.3 + 1e-9]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Checks of tests/cases/drumStudy: check.py <tutorialCopy> <baseDrumDict>
 (the study of Allrun-study -test S1 S4 S9 in <tutorialCopy>/study)."""
 
@@ -6,8 +6,13 @@ import csv
 import glob
 import math
 import os
-import re
 import sys
+
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+from dempsph.dictionary import readDict  # noqa: E402
 
 A, baseDict = sys.argv[1], sys.argv[2]
 study = os.path.join(A, "study")
@@ -23,15 +28,9 @@ def check(ok, what):
 
 
 def entries(fileName):
-    """keyword value; lines of a flat dictionary (comments dropped)"""
-    out = {}
-    with open(fileName) as f:
-        for line in f:
-            line = line.split("//")[0]
-            mo = re.match(r"^\s*([A-Za-z]\w*)\s+([^;{}]+);", line)
-            if mo:
-                out[mo.group(1)] = mo.group(2).strip()
-    return out
+    """The entries of a dictionary file itself (not what it includes: the
+    quick mode's drumDict.Allrun)"""
+    return readDict(fileName, includes=False)
 
 
 def lastRow(caseDir):
@@ -83,9 +82,8 @@ base = entries(baseDict)
 print("Cases and their geometry")
 for lab in labels:
     d = os.path.join(study, lab)
-    # What the study wrote (quick mode keeps it as drumDict.orig)
-    f = os.path.join(d, "system", "drumDict")
-    dd = entries(f + ".orig" if os.path.isfile(f + ".orig") else f)
+    # What the study wrote (the quick mode's settings are in drumDict.Allrun)
+    dd = entries(os.path.join(d, "system", "drumDict"))
     differ = [k for k in base if k not in columns and dd.get(k) != base[k]]
     check(not differ, "%s: drumDict as the base outside the table's"
           " parameters (differ: %s)" % (lab, differ))
@@ -101,7 +99,7 @@ for lab in labels:
            if not same(cases[lab][c], cases["BS"][c])] == [key]
           and same(dd.get(key), value),
           "%s: varies %s alone, from %s (BS) to %s" % (lab, key, bs, value))
-    geo = entries(os.path.join(d, "constant", "drumGeometry"))
+    geo = entries(os.path.join(d, "constant", "drumGeometry"))["drum"]
     check(same(geo.get(key), value),
           "%s: constant/drumGeometry regenerated with %s %s (got %s)"
           % (lab, key, value, geo.get(key)))

@@ -19,10 +19,12 @@ import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "couplingTools"))
-sys.path.insert(0, here)
-from caseTools import read_field, time_dirs  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from dempsph.fields import readField, timeDirs  # noqa: E402
 import forceBalance as fb  # noqa: E402
 import setupCase as sc  # noqa: E402
 
@@ -44,7 +46,7 @@ def t99(d, rho_p, eps, law):
 
 
 def main(case, law="diFelice"):
-    times = [(t, n) for t, n in time_dirs(case)
+    times = [(t, n) for t, n in timeDirs(case)
              if os.path.isfile(os.path.join(case, n, "grains", "positions"))]
     if not times:
         print("FAIL no grains written in " + case)
@@ -53,15 +55,15 @@ def main(case, law="diFelice"):
     # Track grains by id
     track = {}
     for t, n in times:
-        ids = read_field(os.path.join(case, n, "grains", "id")).astype(int)
-        x = read_field(os.path.join(case, n, "grains", "positions"))
+        ids = readField(os.path.join(case, n, "grains", "id")).astype(int)
+        x = readField(os.path.join(case, n, "grains", "positions"))
         cfile = os.path.join(case, n, "coupling", "eps")
         eps = {}
         uf = {}
         if os.path.isfile(cfile):
-            cid = read_field(os.path.join(case, n, "coupling", "id"))
-            ce = read_field(cfile)
-            cu = read_field(os.path.join(case, n, "coupling", "Uf"))
+            cid = readField(os.path.join(case, n, "coupling", "id"))
+            ce = readField(cfile)
+            cu = readField(os.path.join(case, n, "coupling", "Uf"))
             eps = dict(zip(cid.astype(int), ce))
             uf = dict(zip(cid.astype(int), cu.reshape(-1, 3)[:, 2]))
         for k, i in enumerate(ids):

@@ -25,9 +25,12 @@ the fluid is still applied (and damped).
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "..", "couplingTools"))
-from caseTools import write_dict, box_stl  # noqa: E402
+sys.path.insert(0, os.path.join(os.environ.get("DEMPSPH_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(
+                                    os.path.abspath(__file__)), "../../.."),
+                                "python"))
+from dempsph.dictionary import writeDict  # noqa: E402
+from dempsph.stl import box, writeStl  # noqa: E402
 
 H = 0.008
 DX = H/1.3
@@ -54,7 +57,7 @@ def x_of(k):
 def main(case, drag="diFelice"):
     c = lambda *p: os.path.join(case, *p)
 
-    write_dict(c("system", "controlDict"), """\
+    writeDict(c("system", "controlDict"), """\
 application     dempsphFoam;
 startFrom       startTime;
 startTime       0;
@@ -75,14 +78,14 @@ maxDeltaT       1e-3;
 functions       {}
 """ % T_END)
 
-    write_dict(c("constant", "g"), """\
+    writeDict(c("constant", "g"), """\
 dimensions      [0 1 -2 0 0 0 0];
 value           (0 0 -9.81);
 """, cls="uniformDimensionedVectorField")
 
-    box_stl(c("constant", "triSurface", "box.stl"), "box", (0, 0, 0),
-            (L[0], L[1], 0.25), open_top=True)
-    write_dict(c("constant", "wallProperties"), """\
+    writeStl(c("constant", "triSurface", "box.stl"),
+             [("box", box((0, 0, 0), (L[0], L[1], 0.25), openTop=True))])
+    writeDict(c("constant", "wallProperties"), """\
 walls
 {
     box
@@ -95,7 +98,7 @@ walls
 
     # Water up to z = L[2]: the lattice fills the tank's cross-section
     # (region a quarter spacing larger, against round-off in the count)
-    write_dict(c("constant", "sphProperties"), """\
+    writeDict(c("constant", "sphProperties"), """\
 kernel          cubicSpline;
 dx              %.10g;       // h/1.3
 hdx             1.3;            // h = 8 mm
@@ -133,7 +136,7 @@ initialFluid
     }""" % (name, x - e, L[1]/2 - e, z - e, x + e, L[1]/2 + e, z + e,
             sp, d, d, T_RELEASE))
 
-    write_dict(c("constant", "demProperties"), """\
+    writeDict(c("constant", "demProperties"), """\
 normalModel         hertz;
 dampingModel        tsuji;
 tangentialModel     mindlin;
@@ -150,7 +153,7 @@ injection
 }
 """ % "\n".join(inj))
 
-    write_dict(c("constant", "couplingProperties"), """\
+    writeDict(c("constant", "couplingProperties"), """\
 dragModel       %s;
 epsMin          0.3;
 """ % drag)
