@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "gatherList.H"
 #include "checkKeywords.H"
 #include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
@@ -41,42 +42,7 @@ namespace Foam
     defineTypeNameAndDebug(demCloud, 0);
 }
 
-const Foam::label Foam::demCloud::nWallSlots;
-
 Foam::label Foam::demCloud::minParallelSize(1000);
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace Foam
-{
-
-//- Keep the entries of 'order' (blocks of stride) in that order
-template<class ListType>
-static void gatherList
-(
-    ListType& f,
-    const labelUList& order,
-    const label stride = 1
-)
-{
-    typedef typename ListType::value_type T;
-    List<T> tmp(order.size()*stride);
-    forAll(order, k)
-    {
-        for (label s = 0; s < stride; ++s)
-        {
-            tmp[k*stride + s] = f[order[k]*stride + s];
-        }
-    }
-    f.setSize(tmp.size());
-    forAll(tmp, i)
-    {
-        f[i] = tmp[i];
-    }
-}
-
-} // End namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -117,16 +83,6 @@ void Foam::demCloud::readModels()
         new contactPropertyTable(materials_, dict_, normal_(), damping_())
     );
 
-    DynamicList<label> moving;
-    forAll(walls_, walli)
-    {
-        if (walls_[walli].moving())
-        {
-            moving.append(walli);
-        }
-    }
-    movingWalls_.transfer(moving);
-
     wallMaterial_.setSize(walls_.size());
     forAll(walls_, walli)
     {
@@ -142,7 +98,13 @@ void Foam::demCloud::readModels()
         }
     }
 
-    // Gravity: constant/g, as OpenFOAM's solvers (zero if absent)
+    writeVTK_ = dict_.lookupOrDefault<Switch>("writeVTK", true);
+}
+
+
+void Foam::demCloud::readGravity()
+{
+    // constant/g, as OpenFOAM's solvers (zero if absent)
     g_ = Zero;
     if (time_.foundObject<uniformDimensionedVectorField>("g"))
     {
@@ -164,27 +126,6 @@ void Foam::demCloud::readModels()
             g_ = uniformDimensionedVectorField(gIO).value();
         }
     }
-
-    subCycle_ = dict_.lookupOrDefault<Switch>("subCycle", true);
-    rayleighFraction_ = dict_.lookupOrDefault<scalar>("rayleighFraction", 0.2);
-    nStepsPerContact_ = dict_.lookupOrDefault<scalar>("nStepsPerContact", 25);
-    maxOuterDeltaT_ = dict_.lookupOrDefault<scalar>("maxDeltaT", VGREAT);
-    skinFactor_ = dict_.lookupOrDefault<scalar>("neighbourSkin", 0.25);
-    writeVTK_ = dict_.lookupOrDefault<Switch>("writeVTK", true);
-
-    if (!(rayleighFraction_ > 0) || !(nStepsPerContact_ > 0))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entries 'rayleighFraction' and 'nStepsPerContact' must be"
-            << " > 0, got " << rayleighFraction_ << ", "
-            << nStepsPerContact_ << nl << exit(FatalIOError);
-    }
-    if (!(skinFactor_ > 0))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry 'neighbourSkin' must be > 0, got " << skinFactor_ << nl
-            << exit(FatalIOError);
-    }
 }
 
 
@@ -204,7 +145,10 @@ void Foam::demCloud::readInjectionAndRemoval()
             }
             injectors_.append
             (
-                new demInjector(e.keyword(), e.dict(), time_, materials_)
+                demInjectionModel::New
+                (
+                    e.keyword(), e.dict(), time_, materials_
+                ).ptr()
             );
         }
     }
@@ -224,7 +168,7 @@ void Foam::demCloud::readInjectionAndRemoval()
         {
             bb.add(w.bounds());
         }
-        for (const demInjector& inj : injectors_)
+        for (const demInjectionModel& inj : injectors_)
         {
             bb.add(inj.bounds());
             dMax = max(dMax, inj.dMax());
@@ -273,12 +217,7 @@ Foam::label Foam::demCloud::append
     omegah_.append(omega);
     Upred_.append(U);
     omegaPred_.append(omega);
-    for (label s = 0; s < nWallSlots; ++s)
-    {
-        wallSlotWall_.append(-1);
-        wallSlotNormal_.append(Zero);
-        wallSlotXi_.append(Zero);
-    }
+    history_.append();
     nextId_ = max(nextId_, id + 1);
     rebuild_ = true;
     return id;
@@ -302,351 +241,27 @@ void Foam::demCloud::gather(const labelUList& order)
     gatherList(omegah_, order);
     gatherList(Upred_, order);
     gatherList(omegaPred_, order);
-    gatherList(wallSlotWall_, order, nWallSlots);
-    gatherList(wallSlotNormal_, order, nWallSlots);
-    gatherList(wallSlotXi_, order, nWallSlots);
-}
-
-
-bool Foam::demCloud::movedTooFar
-(
-    const label i,
-    const scalar fraction
-) const
-{
-    const scalar limitSqr = sqr(0.5*skinFactor_*(cutoff_/(1 + skinFactor_)));
-    if (magSqr(x_[i] - x0_[i]) > limitSqr)
-    {
-        return true;
-    }
-
-    const label nMoving = movingWalls_.size();
-    for (label k = 0; k < nMoving; ++k)
-    {
-        const point pb(walls_[movingWalls_[k]].bodyPoint(x_[i], fraction));
-        if (magSqr(pb - xBody0_[i*nMoving + k]) > limitSqr)
-        {
-            return true;
-        }
-    }
-    return false;
-}
-
-
-void Foam::demCloud::buildWallCandidates(const scalar fraction)
-{
-    const label n = size();
-    const scalar skin = skinFactor_*(cutoff_/(1 + skinFactor_));
-    const label nMoving = movingWalls_.size();
-
-    wallCandStart_.setSize(n + 1);
-    wallCandWall_.clear();
-    wallCandFace_.clear();
-    xBody0_.setSize(n*nMoving);
-
-    DynamicList<label> faces;
-    for (label i = 0; i < n; ++i)
-    {
-        wallCandStart_[i] = wallCandFace_.size();
-        label k = 0;
-        forAll(walls_, walli)
-        {
-            const triSurfaceWall& w = walls_[walli];
-            const point pb(w.bodyPoint(x_[i], fraction));
-            if (w.moving())
-            {
-                xBody0_[i*nMoving + k++] = pb;
-            }
-            faces.clear();
-            w.candidateFaces(pb, 0.5*d_[i] + skin, faces);
-
-            // Triangle order: contacts are then found in the same order
-            // whatever the superset (exact restarts)
-            std::sort(faces.begin(), faces.end());
-            for (const label f : faces)
-            {
-                wallCandWall_.append(walli);
-                wallCandFace_.append(f);
-            }
-        }
-    }
-    wallCandStart_[n] = wallCandFace_.size();
+    history_.gather(order);
 }
 
 
 void Foam::demCloud::rebuildNeighbours(const scalar fraction)
 {
     const clockTime timer;
-    const label n = size();
-    ++nRebuilds_;
+    const bool parallel = size() >= minParallelSize;
 
-    // Old history, keyed by global ids
-    labelList oldStart;
-    labelList oldOwner;
-    labelList oldPartner;
-    vectorField oldXi;
-    oldStart.transfer(nbrStart_);
-    oldOwner.transfer(nbrOwnerId_);
-    oldPartner.transfer(nbrPartnerId_);
-    oldXi.transfer(pairXi_);
-
-    labelList idToOld(nextId_, -1);
-    forAll(oldOwner, k)
+    // Storage reordered by cell (neighbours close in memory)
+    lists_.setCutoff(d_);
+    if (size())
     {
-        if (oldOwner[k] >= 0 && oldOwner[k] < nextId_)
-        {
-            idToOld[oldOwner[k]] = k;
-        }
-    }
-
-    // Search radius: largest diameter plus the skin
-    scalar dMax = 0;
-    for (const scalar d : d_)
-    {
-        dMax = max(dMax, d);
-    }
-    if (dMax <= 0)
-    {
-        dMax = 1;
-    }
-    cutoff_ = (1 + skinFactor_)*dMax;
-
-    cll_.setCellSize(cutoff_);
-
-    // Reorder storage by cell (neighbours close in memory)
-    if (n)
-    {
-        cll_.build(x_);
-        const labelList order(cll_.sortedIndices());
+        const labelList order(lists_.cellOrder(x_));
         gather(order);
     }
-    cll_.build(x_);
-    nl_.build(cll_, x_, n, cutoff_);
+    lists_.build(x_, d_, id_, fraction, parallel);
+    history_.remap(lists_.start(), lists_.neighbours(), id_, nextId_, parallel);
 
-    nbrStart_ = nl_.start();
-    nbr_ = nl_.neighbours();
-    nbrOwnerId_ = id_;
-    nbrPartnerId_.setSize(nbr_.size());
-    pairXi_.setSize(nbr_.size());
-
-    #pragma omp parallel for schedule(static) if(n >= minParallelSize)
-    for (label i = 0; i < n; ++i)
-    {
-        // Sum order of the contacts: by partner id
-        const label b = nbrStart_[i];
-        const label e = nbrStart_[i + 1];
-        std::sort
-        (
-            nbr_.begin() + b,
-            nbr_.begin() + e,
-            [&](const label p, const label q) { return id_[p] < id_[q]; }
-        );
-
-        for (label k = b; k < e; ++k)
-        {
-            nbrPartnerId_[k] = id_[nbr_[k]];
-            pairXi_[k] = Zero;
-        }
-
-        // Springs of the old lists (both sorted by partner id: merge)
-        const label oi = (id_[i] < idToOld.size() ? idToOld[id_[i]] : -1);
-        if (oi < 0 || oi + 1 >= oldStart.size())
-        {
-            continue;
-        }
-        label a = oldStart[oi];
-        const label aEnd = oldStart[oi + 1];
-        for (label k = b; k < e && a < aEnd; ++k)
-        {
-            while (a < aEnd && oldPartner[a] < nbrPartnerId_[k])
-            {
-                ++a;
-            }
-            if (a < aEnd && oldPartner[a] == nbrPartnerId_[k])
-            {
-                pairXi_[k] = oldXi[a];
-            }
-        }
-    }
-
-    buildWallCandidates(fraction);
-
-    x0_ = x_;
     rebuild_ = false;
     rebuildTime_ += timer.elapsedTime();
-}
-
-
-Foam::scalar Foam::demCloud::stableDeltaT() const
-{
-    const label nSp = materials_.size();
-
-    // Smallest diameter of each species, present or to be injected
-    scalarList dMin(nSp, VGREAT);
-    scalar vMax = 0;
-    forAll(x_, i)
-    {
-        dMin[species_[i]] = min(dMin[species_[i]], d_[i]);
-        vMax = max(vMax, mag(U_[i]));
-    }
-    for (const demInjector& inj : injectors_)
-    {
-        for (const label s : inj.species())
-        {
-            dMin[s] = min(dMin[s], inj.dMin());
-        }
-        vMax = max(vMax, mag(inj.U0()));
-    }
-
-    // Fastest wall point
-    scalar vWall = 0;
-    for (const triSurfaceWall& w : walls_)
-    {
-        if (w.moving() && w.active())
-        {
-            const pointField corners(w.bounds().points());
-            for (const point& p : corners)
-            {
-                vWall = max(vWall, mag(w.velocity(p)));
-            }
-        }
-    }
-
-    // Largest relative impact speed (and a floor against zero)
-    const scalar vRef = max(2*vMax + vWall, 1e-3);
-
-    scalar dt = VGREAT;
-    const contactPropertyTable& pairs = *pairs_;
-    for (label s = 0; s < nSp; ++s)
-    {
-        if (dMin[s] >= VGREAT)
-        {
-            continue;
-        }
-        const demMaterial& ms = materials_[s];
-        const scalar Rs = 0.5*dMin[s];
-        const scalar mS = ms.rho()*constant::mathematical::pi/6*pow3(dMin[s]);
-
-        dt = min(dt, rayleighFraction_*ms.rayleighTime(Rs));
-
-        for (label t = 0; t < nSp; ++t)
-        {
-            if (dMin[t] >= VGREAT)
-            {
-                continue;
-            }
-            const scalar Rt = 0.5*dMin[t];
-            const scalar mT =
-                materials_[t].rho()*constant::mathematical::pi/6*pow3(dMin[t]);
-            const scalar tc = normal_->contactTime
-            (
-                Rs*Rt/(Rs + Rt), mS*mT/(mS + mT), pairs(s, t).Estar, vRef
-            );
-            dt = min(dt, tc/nStepsPerContact_);
-        }
-        for (const label wm : wallMaterial_)
-        {
-            const scalar tc =
-                normal_->contactTime(Rs, mS, pairs(s, wm).Estar, vRef);
-            dt = min(dt, tc/nStepsPerContact_);
-        }
-    }
-
-    return dt;
-}
-
-
-void Foam::demCloud::subCycle(const label nSub, const scalar dt)
-{
-    const label n = size();
-
-    bool listsValid =
-    (
-        x0_.size() == n
-     && nbrStart_.size() == n + 1
-     && wallCandStart_.size() == n + 1
-    );
-    bool moved = rebuild_ || !listsValid;
-    label nPair = 0;
-    label nWall = 0;
-
-    // One region for all the sub-steps: two barriers per step (after the
-    // drift, after the forces), the rebuilds on one thread.  Each grain is
-    // handled by the same thread in both loops (static schedule), so its
-    // second half kick can follow its force directly; the others read the
-    // mid-step and predicted velocities only.
-    #pragma omp parallel if(n >= minParallelSize)
-    {
-        label myPair = 0;
-        label myWall = 0;
-
-        for (label s = 0; s < nSub; ++s)
-        {
-            const scalar fraction = scalar(s + 1)/nSub;
-
-            // First half kick and drift; predicted end-of-step velocities
-            #pragma omp for schedule(static) reduction(||:moved)
-            for (label i = 0; i < n; ++i)
-            {
-                const scalar invM = 1/mass_[i];
-                const scalar invI = 10/(mass_[i]*sqr(d_[i]));
-                const vector a((F_[i] + fExt_[i])*invM + g_);
-                const vector alpha(T_[i]*invI);
-
-                Uh_[i] = U_[i] + (0.5*dt)*a;
-                omegah_[i] = omega_[i] + (0.5*dt)*alpha;
-                x_[i] += dt*Uh_[i];
-
-                Upred_[i] = Uh_[i] + (0.5*dt)*a;
-                omegaPred_[i] = omegah_[i] + (0.5*dt)*alpha;
-
-                if (listsValid && !moved && movedTooFar(i, fraction))
-                {
-                    moved = true;
-                }
-            }
-
-            const bool doRebuild = moved;
-            #pragma omp barrier
-
-            if (doRebuild)
-            {
-                #pragma omp single
-                {
-                    rebuildNeighbours(fraction);
-                    moved = false;
-                    listsValid = true;
-                }
-            }
-
-            // Forces, then the second half kick
-            const bool last = (s == nSub - 1);
-            #pragma omp for schedule(static)
-            for (label i = 0; i < n; ++i)
-            {
-                label np = 0, nw = 0;
-                particleForce(i, dt, fraction, np, nw);
-                if (last)
-                {
-                    myPair += np;
-                    myWall += nw;
-                }
-
-                const scalar invM = 1/mass_[i];
-                const scalar invI = 10/(mass_[i]*sqr(d_[i]));
-                U_[i] = Uh_[i] + (0.5*dt)*((F_[i] + fExt_[i])*invM + g_);
-                omega_[i] = omegah_[i] + (0.5*dt)*(T_[i]*invI);
-            }
-        }
-
-        #pragma omp atomic
-        nPair += myPair;
-        #pragma omp atomic
-        nWall += myWall;
-    }
-
-    nPairContacts_ = nPair/2;
-    nWallContacts_ = nWall;
 }
 
 
@@ -656,7 +271,7 @@ void Foam::demCloud::inject()
     DynamicList<scalar> newD;
     DynamicList<label> newS;
 
-    for (demInjector& inj : injectors_)
+    for (demInjectionModel& inj : injectors_)
     {
         newX.clear();
         newD.clear();
@@ -783,29 +398,10 @@ Foam::demCloud::demCloud
     wallMaterial_(),
     g_(Zero),
     nextId_(0),
-    cll_(1),
-    nl_(),
-    nbrStart_(),
-    nbr_(),
-    nbrOwnerId_(),
-    nbrPartnerId_(),
-    x0_(),
-    skinFactor_(0.25),
-    cutoff_(1),
+    lists_(dict, walls),
+    history_(),
+    integrator_(dict),
     rebuild_(true),
-    nRebuilds_(0),
-    wallCandStart_(),
-    wallCandWall_(),
-    wallCandFace_(),
-    xBody0_(),
-    movingWalls_(),
-    pairXi_(),
-    subCycle_(true),
-    rayleighFraction_(0.2),
-    nStepsPerContact_(25),
-    maxOuterDeltaT_(VGREAT),
-    nSubCycles_(0),
-    deltaTDem_(0),
     injectors_(),
     domain_(boundBox::greatBox),
     zones_(),
@@ -821,6 +417,7 @@ Foam::demCloud::demCloud
     vtk_(runTime, "grains")
 {
     readModels();
+    readGravity();
     readInjectionAndRemoval();
     readState();
 
@@ -957,11 +554,7 @@ Foam::scalar Foam::demCloud::contactsPerParticle() const
 
 Foam::scalar Foam::demCloud::maxDeltaT() const
 {
-    if (subCycle_)
-    {
-        return maxOuterDeltaT_;
-    }
-    return min(stableDeltaT(), maxOuterDeltaT_);
+    return integrator_.maxDeltaT(*this);
 }
 
 
@@ -978,22 +571,54 @@ void Foam::demCloud::evolve()
 
     inject();
 
-    deltaTDem_ = stableDeltaT();
-    nSubCycles_ = max(label(1), label(std::ceil(Dt/deltaTDem_ - 1e-9)));
-    const scalar dt = Dt/nSubCycles_;
-    deltaTDem_ = dt;
+    integrator_.setSteps(Dt, integrator_.stableDeltaT(*this));
+    const label nSub = integrator_.nSubCycles();
 
     // The moving walls' frames at the sub-steps, once for all grains
     for (const triSurfaceWall& w : walls_)
     {
-        w.prepareSubSteps(nSubCycles_);
+        w.prepareSubSteps(nSub);
     }
 
     if (size() || rebuild_)
     {
-        subCycle(nSubCycles_, dt);
+        const demIntegrator::grainFields f
+        {
+            x_, U_, omega_, Uh_, omegah_, Upred_, omegaPred_,
+            F_, T_, fExt_, mass_, d_, g_
+        };
+        label nPair = 0;
+        label nWall = 0;
+        integrator_.subCycle
+        (
+            f,
+            size(),
+            lists_.valid(size()),
+            rebuild_,
+            size() >= minParallelSize,
+            [this](const label i, const scalar fraction)
+            {
+                return lists_.movedTooFar(i, x_[i], fraction);
+            },
+            [this](const scalar fraction)
+            {
+                rebuildNeighbours(fraction);
+            },
+            [this]
+            (
+                const label i, const scalar dt, const scalar fraction,
+                label& np, label& nw
+            )
+            {
+                particleForce(i, dt, fraction, np, nw);
+            },
+            nPair,
+            nWall
+        );
+        nPairContacts_ = nPair/2;
+        nWallContacts_ = nWall;
     }
-    nParticleSteps_ += scalar(size())*nSubCycles_;
+    nParticleSteps_ += scalar(size())*nSub;
 
     remove();
 

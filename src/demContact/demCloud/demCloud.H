@@ -29,69 +29,65 @@ Class
 Description
     The grains: DEM spheres with diameter, density, material (species),
     translation and rotation, in contact with each other and with the STL
-    walls; a regIOobject registered on Time under the name "grains", so
-    that runTime.write() writes its restart state to <time>/grains/ and a
-    VTK file to VTK/grains_<timeIndex>.vtp.
+    walls; a regIOobject registered on Time as "grains", so that
+    runTime.write() writes its restart state to <time>/grains/ and a VTK
+    file to VTK/grains_<timeIndex>.vtp.
 
-    Physics (constant/demProperties):
-      - contact laws: run-time selectable normal (hertz, hooke), damping
-        (tsuji, none), tangential (mindlin, none) and rolling resistance
-        (none, constantTorque) families acting on a contactPair; pair properties from the two materials
-        (contactPropertyTable);
-      - particle-wall contacts through wallList::findContacts, with the
-        wall velocity at the contact point;
-      - velocity Verlet (second order; velocity-dependent forces use the
-        predicted end-of-step velocity, the tangential spring the
-        mid-step one);
-      - DEM sub-cycles inside the solver's step with its own stable step:
-        min(rayleighFraction t_Rayleigh, t_Hertz(v)/nStepsPerContact) for
-        the smallest, stiffest pair, v the largest relative speed;
-      - external force per grain fExt() (set by the coupling, constant over
-        the step, zero when uncoupled) and gravity from constant/g.
+    The cloud owns the grains' fields (structure of arrays) and its parts:
 
-    Numerics:
-      - Verlet neighbour lists (cellLinkedList + neighbourList, full lists,
-        gathered per particle: results do not depend on the number of
-        threads); rebuilt when a grain has moved half the skin; storage
-        reordered by cell at each rebuild;
-      - each particle sums its contacts in the order of its partners'
-        global ids, so that the result does not depend on the storage
-        order or on when the lists were rebuilt (exact restarts);
-      - contact history (tangential springs) kept per contact, keyed by
-        global ids for pairs and by (wall, normal) for walls; survives
-        reordering, rebuilds, injection, removal and restarts.
+      - the contact laws, run-time selectable: normal (hertz, hooke),
+        damping (tsuji, none), tangential (mindlin, none), rolling (none,
+        constantTorque), acting on a contactPair with pair properties
+        mixed from the two materials (contactPropertyTable); per grain
 
-    Injection (demInjector) and removal: grains leaving the domain box or
-    entering a removal zone (particleRemovalZones) are deleted; initial,
-    fed and removed mass and number per slot and species are booked,
-    cumulative, in a particleMassLedger ("grains:massLedger", restart file
-    <time>/grains/massLedger) that the particleMassFlow function object
-    reads.
+        \f[
+            F_i = \sum_j (F_n n + F_t)_{ij} + \sum_w (F_n n + F_t)_{iw}
+        \f]
+
+        summed in the order of the partners' global ids, then of the
+        walls' candidate triangles (results independent of the storage
+        order and the thread count), F_n = max(F_e + F_d, 0);
+      - demNeighbourLists: the Verlet lists of grains and wall triangles;
+      - contactHistory: the tangential springs of pair and wall contacts;
+      - demIntegrator: the sub-cycled velocity Verlet and its stable step;
+      - demInjectionModel: the injectors; grains leaving the domain box or
+        entering a removal zone (particleRemovalZones) are deleted, and
+        the initial, fed and removed mass per slot and species is booked in
+        a particleMassLedger ("grains:massLedger") that the
+        particleMassFlow function object reads.
+
+    External force per grain fExt() (set by the coupling, held over the
+    step) and gravity from constant/g.
 
 Usage
+    constant/demProperties:
+    \table
+        Property        | Description                        | Required | Default
+        materials       | per material: E, nu, e, mu, rho    | yes      |
+        normalModel     | hertz or hooke                     | yes      |
+        dampingModel    | tsuji or none                      | yes      |
+        tangentialModel | mindlin or none                    | yes      |
+        rollingModel    | none or constantTorque             | no       | none
+        interactions    | pair e, mu (contactPropertyTable)  | no       |
+        domain          | min, max: grains outside removed   | no       | walls and injectors + 10 %
+        removeZones     | removal zones (or removalZones)    | no       |
+        injection       | injectors (demInjectionModel)      | no       |
+        writeVTK        | write VTK/grains_<timeIndex>.vtp   | no       | yes
+    \endtable
+    and those of demNeighbourLists (neighbourSkin) and demIntegrator
+    (subCycle, rayleighFraction, nStepsPerContact, maxDeltaT).
+
     \verbatim
     normalModel         hertz;
     dampingModel        tsuji;
     tangentialModel     mindlin;
     mindlinCoeffs       { damping yes; }
-    rollingModel        none;       // optional; constantTorque { mu ..; }
-
     materials
     {
         glass { E 1e8; nu 0.2; e 0.9; mu 0.2; rho 2500; }
         steel { E 2e11; nu 0.3; e 0.9; mu 0.2; }
     }
-    interactions { }                // optional pair e/mu
-
-    // optional, defaults shown
-    rayleighFraction    0.2;
-    nStepsPerContact    25;
-    subCycle            yes;        // no: the solver step is the DEM step
-    neighbourSkin       0.25;       // times the largest diameter
-    domain { min (..); max (..); }  // default: walls and injectors + 10 %
-    removeZones { sink { type box; min (..); max (..); } }  // or removalZones
-    injection { pour { ... } }      // see demInjector
-    writeVTK            yes;
+    injection { pour { ... } }
     \endverbatim
 
 SourceFiles
@@ -109,15 +105,16 @@ SourceFiles
 #include "IOdictionary.H"
 #include "DynamicField.H"
 #include "wallList.H"
-#include "cellLinkedList.H"
-#include "neighbourList.H"
 #include "vtkParticleWriter.H"
 #include "normalContactModel.H"
 #include "dampingModel.H"
 #include "tangentialContactModel.H"
 #include "rollingResistanceModel.H"
 #include "contactPropertyTable.H"
-#include "demInjector.H"
+#include "contactHistory.H"
+#include "demNeighbourLists.H"
+#include "demIntegrator.H"
+#include "demInjectionModel.H"
 #include "particleRegion.H"
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
@@ -137,9 +134,6 @@ class demCloud
     public regIOobject
 {
 public:
-
-    //- Wall-contact history slots per grain
-    static const label nWallSlots = 6;
 
     //- Fewer grains than this run the loops on one thread (the OpenMP
     //  start-up costs more than it saves)
@@ -207,77 +201,24 @@ private:
             label nextId_;
 
 
-        // Neighbour search
+        // Parts
 
-            cellLinkedList cll_;
-            neighbourList nl_;
+            //- Verlet lists of grains and wall triangles
+            demNeighbourLists lists_;
 
-            //- Neighbours of each grain, sorted by global id (CSR)
-            labelList nbrStart_;
-            labelList nbr_;
+            //- Tangential springs of the contacts
+            contactHistory history_;
 
-            //- Owner and partner global ids of the slots (history keys)
-            labelList nbrOwnerId_;
-            labelList nbrPartnerId_;
-
-            //- Positions at the last build
-            pointField x0_;
-
-            //- Skin as a fraction of the largest diameter
-            scalar skinFactor_;
-
-            //- Search radius of the current lists
-            scalar cutoff_;
+            //- Sub-cycled velocity Verlet
+            demIntegrator integrator_;
 
             //- Lists must be rebuilt before the next force evaluation
             bool rebuild_;
 
-            //- Number of rebuilds
-            label nRebuilds_;
-
-
-        // Wall candidates (Verlet lists of triangles, per grain)
-
-            //- Offsets into wallCandWall_/wallCandFace_ (size + 1)
-            labelList wallCandStart_;
-
-            //- Wall and triangle of each candidate, grouped by wall and
-            //  sorted by triangle within a wall
-            DynamicList<label> wallCandWall_;
-            DynamicList<label> wallCandFace_;
-
-            //- Body-frame position of each grain for each moving wall at
-            //  the last build (grain-major)
-            DynamicField<point> xBody0_;
-
-            //- Indices of the moving walls
-            labelList movingWalls_;
-
-
-        // Contact history
-
-            //- Tangential spring of each neighbour slot
-            vectorField pairXi_;
-
-            //- Wall contacts per grain: wall (-1 empty), normal, spring
-            DynamicList<label> wallSlotWall_;
-            DynamicField<vector> wallSlotNormal_;
-            DynamicField<vector> wallSlotXi_;
-
-
-        // Time step
-
-            Switch subCycle_;
-            scalar rayleighFraction_;
-            scalar nStepsPerContact_;
-            scalar maxOuterDeltaT_;
-            label nSubCycles_;
-            scalar deltaTDem_;
-
 
         // Injection and removal
 
-            PtrList<demInjector> injectors_;
+            PtrList<demInjectionModel> injectors_;
 
             //- Domain box (grains outside are removed)
             boundBox domain_;
@@ -329,6 +270,9 @@ private:
         //- Read materials and models
         void readModels();
 
+        //- Read gravity from constant/g (zero if absent)
+        void readGravity();
+
         //- Read injectors, domain and removal zones
         void readInjectionAndRemoval();
 
@@ -354,16 +298,6 @@ private:
         //  and the wall candidates (walls placed at fraction of the step)
         void rebuildNeighbours(const scalar fraction);
 
-        //- Build the wall candidates of every grain
-        void buildWallCandidates(const scalar fraction);
-
-        //- Has grain i moved more than half the skin since the last build,
-        //  in space or relative to a moving wall?
-        bool movedTooFar(const label i, const scalar fraction) const;
-
-        //- Stable DEM step of the current state
-        scalar stableDeltaT() const;
-
         //- Contact force and torque of grain i (F_[i], T_[i]); fraction
         //  places moving walls within the outer step; counts the contacts
         void particleForce
@@ -374,9 +308,6 @@ private:
             label& nPair,
             label& nWall
         );
-
-        //- nSub velocity-Verlet steps of dt, in one OpenMP region
-        void subCycle(const label nSub, const scalar dt);
 
         //- Inject the grains due by now
         void inject();
@@ -511,6 +442,9 @@ public:
 
             //- Number of neighbour-list rebuilds so far
             inline label nRebuilds() const;
+
+            //- The injectors
+            inline const PtrList<demInjectionModel>& injectors() const;
 
             //- Particle-steps per second of wall time in evolve() so far
             scalar particleStepsPerSecond() const;

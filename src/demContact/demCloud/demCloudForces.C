@@ -33,7 +33,6 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
-#include "FixedList.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -53,6 +52,9 @@ void Foam::demCloud::particleForce
     const rollingResistanceModel& rolling = *rolling_;
     const bool hasRolling = rolling.active();
     const bool hasWalls = walls_.size() > 0;
+    const labelList& nbrStart = lists_.start();
+    const labelList& nbr = lists_.neighbours();
+    vectorField& pairXi = history_.pairXi();
 
     {
         const point& xi = x_[i];
@@ -68,9 +70,9 @@ void Foam::demCloud::particleForce
         c.deltaT = dt;
 
         // Particle-particle contacts, in the order of the partners' ids
-        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        for (label k = nbrStart[i]; k < nbrStart[i + 1]; ++k)
         {
-            const label j = nbr_[k];
+            const label j = nbr[k];
             const vector r(xi - x_[j]);
             const scalar Rj = 0.5*d_[j];
             const scalar sumR = Ri + Rj;
@@ -78,7 +80,7 @@ void Foam::demCloud::particleForce
 
             if (dSqr >= sqr(sumR))
             {
-                pairXi_[k] = Zero;
+                pairXi[k] = Zero;
                 continue;
             }
 
@@ -86,7 +88,7 @@ void Foam::demCloud::particleForce
             const scalar dist = sqrt(dSqr);
             if (dist >= sumR || dist <= 0)
             {
-                pairXi_[k] = Zero;
+                pairXi[k] = Zero;
                 continue;
             }
             ++nPair;
@@ -119,7 +121,7 @@ void Foam::demCloud::particleForce
 
             const scalar Fe = normal.force(c);
             const scalar Fn = max(Fe + damping.force(c, Fe), scalar(0));
-            const vector Ft(tangential.force(c, Fn, pairXi_[k]));
+            const vector Ft(tangential.force(c, Fn, pairXi[k]));
 
             Fi += Fn*c.normal + Ft;
             Ti -= armI*(c.normal ^ Ft);
@@ -140,29 +142,31 @@ void Foam::demCloud::particleForce
             wc.clear();
 
             // Candidate triangles of the Verlet lists, wall by wall
-            const label cEnd = wallCandStart_[i + 1];
-            for (label k = wallCandStart_[i]; k < cEnd; )
+            const labelUList& candWall = lists_.wallCandidateWall();
+            const labelUList& candFace = lists_.wallCandidateFace();
+            const label cEnd = lists_.wallCandidateStart()[i + 1];
+            for (label k = lists_.wallCandidateStart()[i]; k < cEnd; )
             {
-                const label walli = wallCandWall_[k];
+                const label walli = candWall[k];
                 label kEnd = k + 1;
-                while (kEnd < cEnd && wallCandWall_[kEnd] == walli)
+                while (kEnd < cEnd && candWall[kEnd] == walli)
                 {
                     ++kEnd;
                 }
                 walls_[walli].findContacts
                 (
                     xi, Ri, walli,
-                    SubList<label>(wallCandFace_, kEnd - k, k),
+                    SubList<label>(candFace, kEnd - k, k),
                     wc, fraction
                 );
                 k = kEnd;
             }
 
-            const label base = i*nWallSlots;
-            FixedList<label, nWallSlots> newWall(-1);
-            FixedList<vector, nWallSlots> newNormal(Zero);
-            FixedList<vector, nWallSlots> newXi(Zero);
-            FixedList<bool, nWallSlots> used(false);
+            const label nSlots = contactHistory::nWallSlots;
+            contactHistory::wallLabels newWall(-1);
+            contactHistory::wallVectors newNormal(Zero);
+            contactHistory::wallVectors newXi(Zero);
+            contactHistory::wallFlags used(false);
             label nNew = 0;
 
             for (const wallContact& w : wc)
@@ -176,24 +180,11 @@ void Foam::demCloud::particleForce
                 // History: the old contact with the same wall and the
                 // closest normal (follows the grain across triangles)
                 vector xiW(Zero);
-                label best = -1;
-                scalar bestDot = 0.5;
-                for (label s = 0; s < nWallSlots; ++s)
-                {
-                    if (!used[s] && wallSlotWall_[base + s] == w.wall)
-                    {
-                        const scalar dot = (w.normal & wallSlotNormal_[base + s]);
-                        if (dot > bestDot)
-                        {
-                            bestDot = dot;
-                            best = s;
-                        }
-                    }
-                }
+                const label best = history_.matchWall(i, w.wall, w.normal, used);
                 if (best >= 0)
                 {
                     used[best] = true;
-                    xiW = wallSlotXi_[base + best];
+                    xiW = history_.wallXi(i, best);
                 }
 
                 c.delta = Ri - w.distance;
@@ -225,7 +216,7 @@ void Foam::demCloud::particleForce
                     Ti += rolling.torque(c, Fn);
                 }
 
-                if (nNew < nWallSlots)
+                if (nNew < nSlots)
                 {
                     newWall[nNew] = w.wall;
                     newNormal[nNew] = w.normal;
@@ -234,12 +225,7 @@ void Foam::demCloud::particleForce
                 }
             }
 
-            for (label s = 0; s < nWallSlots; ++s)
-            {
-                wallSlotWall_[base + s] = newWall[s];
-                wallSlotNormal_[base + s] = newNormal[s];
-                wallSlotXi_[base + s] = newXi[s];
-            }
+            history_.setWall(i, newWall, newNormal, newXi);
         }
 
         F_[i] = Fi;

@@ -169,17 +169,23 @@ inline Foam::label Foam::demCloud::nWallContacts() const
 
 inline Foam::label Foam::demCloud::nSubCycles() const
 {
-    return nSubCycles_;
+    return integrator_.nSubCycles();
 }
 
 inline Foam::scalar Foam::demCloud::deltaTDem() const
 {
-    return deltaTDem_;
+    return integrator_.deltaT();
 }
 
 inline Foam::label Foam::demCloud::nRebuilds() const
 {
-    return nRebuilds_;
+    return lists_.nBuilds();
+}
+
+inline const Foam::PtrList<Foam::demInjectionModel>&
+Foam::demCloud::injectors() const
+{
+    return injectors_;
 }
 
 inline const Foam::boundBox& Foam::demCloud::domain() const

@@ -33,66 +33,13 @@ Description
 #include "vectorIOField.H"
 #include "scalarIOField.H"
 #include "labelIOList.H"
-#include "SortableList.H"
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-// Read an optional field of the grains folder, or leave 'f' as it is
-template<class IOType, class ListType>
-bool readOptional
-(
-    const Foam::Time& runTime,
-    const Foam::word& name,
-    const Foam::label n,
-    ListType& f
-)
-{
-    Foam::IOobject io
-    (
-        name,
-        runTime.timeName(),
-        "grains",
-        runTime,
-        Foam::IOobject::MUST_READ,
-        Foam::IOobject::NO_WRITE,
-        false
-    );
-    if (!io.template typeHeaderOk<IOType>(true))
-    {
-        return false;
-    }
-    IOType field(io);
-    if (field.size() != n)
-    {
-        FatalErrorInFunction
-            << "size " << field.size() << " of " << io.objectPath()
-            << " does not match the " << n << " entries expected" << Foam::nl
-            << Foam::exit(Foam::FatalError);
-    }
-    f = field;
-    return true;
-}
-
-} // End anonymous namespace
-
+#include "grainsIO.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::demCloud::readState()
 {
-    IOobject posIO
-    (
-        "positions",
-        time_.timeName(),
-        "grains",
-        time_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject posIO(grainsFile(time_, "positions"));
 
     if (posIO.typeHeaderOk<vectorIOField>(true))
     {
@@ -100,7 +47,7 @@ void Foam::demCloud::readState()
         const label n = pos.size();
 
         scalarField d(n, 0);
-        if (!readOptional<scalarIOField>(time_, "d", n, d))
+        if (!readGrainsField<scalarIOField>(time_, "d", n, d))
         {
             FatalErrorInFunction
                 << "grain diameters " << time_.timeName()/"grains"/"d"
@@ -111,10 +58,10 @@ void Foam::demCloud::readState()
         vectorField omega(n, Zero);
         labelList species(n, Zero);
         labelList id(identity(n));
-        readOptional<vectorIOField>(time_, "U", n, U);
-        readOptional<vectorIOField>(time_, "omega", n, omega);
-        readOptional<labelIOList>(time_, "species", n, species);
-        readOptional<labelIOList>(time_, "id", n, id);
+        readGrainsField<vectorIOField>(time_, "U", n, U);
+        readGrainsField<vectorIOField>(time_, "omega", n, omega);
+        readGrainsField<labelIOList>(time_, "species", n, species);
+        readGrainsField<labelIOList>(time_, "id", n, id);
 
         scalarField rho(n, 0);
         forAll(species, i)
@@ -128,96 +75,25 @@ void Foam::demCloud::readState()
             }
             rho[i] = materials_[species[i]].rho();
         }
-        readOptional<scalarIOField>(time_, "rho", n, rho);
+        readGrainsField<scalarIOField>(time_, "rho", n, rho);
 
         forAll(pos, i)
         {
             append(id[i], pos[i], U[i], omega[i], d[i], rho[i], species[i]);
         }
 
-        readOptional<vectorIOField>(time_, "F", n, F_);
-        readOptional<vectorIOField>(time_, "torque", n, T_);
+        readGrainsField<vectorIOField>(time_, "F", n, F_);
+        readGrainsField<vectorIOField>(time_, "torque", n, T_);
 
-        // Wall-contact history
-        labelList ww(wallSlotWall_);
-        vectorField wn(wallSlotNormal_);
-        vectorField wx(wallSlotXi_);
-        if
-        (
-            readOptional<labelIOList>(time_, "wallContactWall", ww.size(), ww)
-         && readOptional<vectorIOField>
-            (time_, "wallContactNormal", wn.size(), wn)
-         && readOptional<vectorIOField>(time_, "wallContactXi", wx.size(), wx)
-        )
-        {
-            wallSlotWall_ = ww;
-            wallSlotNormal_ = wn;
-            wallSlotXi_ = wx;
-        }
-
-        // Pair-contact history: (owner id, partner id, spring), sorted
-        // into the owner-keyed CSR that rebuildNeighbours() remaps
-        labelList owner, partner;
-        vectorField xi;
-        IOobject ownIO(posIO);
-        ownIO.rename("contactOwner");
-        if (ownIO.typeHeaderOk<labelIOList>(true))
-        {
-            owner = labelIOList(ownIO);
-            partner.setSize(owner.size());
-            xi.setSize(owner.size());
-            readOptional<labelIOList>(time_, "contactPartner", owner.size(),
-                partner);
-            readOptional<vectorIOField>(time_, "contactXi", owner.size(), xi);
-
-            // Order by (owner, partner)
-            labelList order(identity(owner.size()));
-            std::sort
-            (
-                order.begin(), order.end(),
-                [&](const label a, const label b)
-                {
-                    return
-                        owner[a] < owner[b]
-                     || (owner[a] == owner[b] && partner[a] < partner[b]);
-                }
-            );
-
-            DynamicList<label> owners;
-            DynamicList<label> start;
-            nbrPartnerId_.setSize(order.size());
-            pairXi_.setSize(order.size());
-            forAll(order, k)
-            {
-                const label o = owner[order[k]];
-                if (owners.empty() || owners.last() != o)
-                {
-                    owners.append(o);
-                    start.append(k);
-                }
-                nbrPartnerId_[k] = partner[order[k]];
-                pairXi_[k] = xi[order[k]];
-            }
-            start.append(order.size());
-            nbrOwnerId_.transfer(owners);
-            nbrStart_.transfer(start);
-        }
+        // Tangential springs
+        history_.read(time_);
 
         Info<< "Read " << n << " grains from "
             << time_.timeName()/"grains" << endl;
     }
 
     // Cloud state: ids, injectors (the mass books are the ledger's)
-    IOobject stateIO
-    (
-        "cloudProperties",
-        time_.timeName(),
-        "grains",
-        time_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject stateIO(grainsFile(time_, "cloudProperties"));
     if (stateIO.typeHeaderOk<IOdictionary>(true))
     {
         const IOdictionary state(stateIO);
@@ -226,7 +102,7 @@ void Foam::demCloud::readState()
         const dictionary* injPtr = state.findDict("injectors");
         if (injPtr)
         {
-            for (demInjector& inj : injectors_)
+            for (demInjectionModel& inj : injectors_)
             {
                 const dictionary* iPtr = injPtr->findDict(inj.name());
                 if (iPtr)
@@ -291,36 +167,7 @@ bool Foam::demCloud::writeObject
     ok = vectorIOField(io("torque"), T_).writeObject(fmt, ver, cmp, valid)
       && ok;
 
-    ok = labelIOList(io("wallContactWall"), wallSlotWall_)
-        .writeObject(fmt, ver, cmp, valid) && ok;
-    ok = vectorIOField(io("wallContactNormal"), wallSlotNormal_)
-        .writeObject(fmt, ver, cmp, valid) && ok;
-    ok = vectorIOField(io("wallContactXi"), wallSlotXi_)
-        .writeObject(fmt, ver, cmp, valid) && ok;
-
-    // Pair springs that are loaded
-    {
-        DynamicList<label> owner, partner;
-        DynamicField<vector> xi;
-        forAll(nbrOwnerId_, o)
-        {
-            for (label k = nbrStart_[o]; k < nbrStart_[o + 1]; ++k)
-            {
-                if (magSqr(pairXi_[k]) > 0)
-                {
-                    owner.append(nbrOwnerId_[o]);
-                    partner.append(nbrPartnerId_[k]);
-                    xi.append(pairXi_[k]);
-                }
-            }
-        }
-        ok = labelIOList(io("contactOwner"), owner)
-            .writeObject(fmt, ver, cmp, valid) && ok;
-        ok = labelIOList(io("contactPartner"), partner)
-            .writeObject(fmt, ver, cmp, valid) && ok;
-        ok = vectorIOField(io("contactXi"), xi)
-            .writeObject(fmt, ver, cmp, valid) && ok;
-    }
+    ok = history_.write(time_, fmt, ver, cmp, valid) && ok;
 
     // Cloud state
     {
@@ -328,7 +175,7 @@ bool Foam::demCloud::writeObject
         state.add("nextId", nextId_);
 
         dictionary inj;
-        for (const demInjector& i : injectors_)
+        for (const demInjectionModel& i : injectors_)
         {
             dictionary s;
             i.writeState(s);
@@ -351,11 +198,11 @@ bool Foam::demCloud::writeObject
 
     Info<< "Grains: " << size() << " particles, "
         << contactsPerParticle() << " contacts per particle, "
-        << nSubCycles_ << " sub-cycles of " << deltaTDem_ << " s, kinetic"
+        << nSubCycles() << " sub-cycles of " << deltaTDem() << " s, kinetic"
         << " energy " << kineticEnergy() << " J" << nl
         << "    DEM: " << particleStepsPerSecond() << " particle-steps/s ("
         << evolveTime_ << " s in evolve), " << particleStepsPerCpuSecond()
-        << " per CPU second (" << evolveCpuTime_ << " s), " << nRebuilds_
+        << " per CPU second (" << evolveCpuTime_ << " s), " << nRebuilds()
         << " neighbour-list rebuilds (" << rebuildTime_ << " s)" << endl;
 
     return ok;

@@ -25,14 +25,27 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "demInjector.H"
+#include "randomInRegion.H"
+#include "addToRunTimeSelectionTable.H"
 #include "checkKeywords.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace demInjectionModels
+{
+    defineTypeNameAndDebug(randomInRegion, 0);
+    addToRunTimeSelectionTable(demInjectionModel, randomInRegion, dictionary);
+}
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::demInjector::demInjector
+Foam::demInjectionModels::randomInRegion::randomInRegion
 (
     const word& name,
     const dictionary& dict,
@@ -40,8 +53,7 @@ Foam::demInjector::demInjector
     const UList<demMaterial>& materials
 )
 :
-    name_(name),
-    time_(runTime),
+    demInjectionModel(name, runTime),
     region_(particleRegion::New(dict.subDict("region"), runTime)),
     species_(),
     fraction_(),
@@ -66,7 +78,7 @@ Foam::demInjector::demInjector
         "injection/" + name_,
         wordList
         ({
-            "region", "composition", "dMin", "dMax", "U", "seed",
+            "type", "region", "composition", "dMin", "dMax", "U", "seed",
             "maxAttempts", "chunks", "massRate", "start", "end"
         })
     );
@@ -164,7 +176,7 @@ Foam::demInjector::demInjector
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::demInjector::massDue(const scalar t) const
+Foam::scalar Foam::demInjectionModels::randomInRegion::massDue(const scalar t) const
 {
     const scalar tol = 1e-9*max(mag(time_.deltaTValue()), SMALL);
     if (chunks_.size())
@@ -183,7 +195,7 @@ Foam::scalar Foam::demInjector::massDue(const scalar t) const
 }
 
 
-void Foam::demInjector::inject
+void Foam::demInjectionModels::randomInRegion::inject
 (
     const UList<point>& x,
     const UList<scalar>& d,
@@ -351,7 +363,7 @@ void Foam::demInjector::inject
 }
 
 
-void Foam::demInjector::writeState(dictionary& dict) const
+void Foam::demInjectionModels::randomInRegion::writeState(dictionary& dict) const
 {
     dict.add("injectedMass", injectedMass_);
     dict.add("injectedVolume", injectedVolume_);
@@ -359,7 +371,7 @@ void Foam::demInjector::writeState(dictionary& dict) const
 }
 
 
-void Foam::demInjector::readState(const dictionary& dict)
+void Foam::demInjectionModels::randomInRegion::readState(const dictionary& dict)
 {
     dict.readIfPresent("injectedMass", injectedMass_);
     dict.readIfPresent("nEvents", nEvents_);

@@ -24,10 +24,10 @@ License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Class
-    Foam::demInjector
+    Foam::demInjectionModels::randomInRegion
 
 Description
-    Generates grains in a region of space (particleRegion: box, cylinder,
+    Random sequential addition of grains in a region: generates grains in a region of space (particleRegion: box, cylinder,
     closed STL volume) at a given mass rate or in chunks at given times,
     with diameters uniform in [dMin, dMax], a species mix by volume
     fraction, no overlap with the grains present, the grains just made
@@ -45,6 +45,7 @@ Usage
     {
         pour
         {
+            type        randomInRegion;     // optional, the default
             region      { type box; min (0 0 0.1); max (0.1 0.1 0.2); }
             composition { glass 1; }        // volume fractions
             dMin        2.7e-3;
@@ -64,37 +65,33 @@ Usage
     \endverbatim
 
 SourceFiles
-    demInjector.C
+    randomInRegion.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef demInjector_H
-#define demInjector_H
+#ifndef randomInRegion_H
+#define randomInRegion_H
 
+#include "demInjectionModel.H"
 #include "particleRegion.H"
-#include "demMaterial.H"
-#include "wallList.H"
 #include "Tuple2.H"
-#include "DynamicField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+namespace demInjectionModels
+{
 
 /*---------------------------------------------------------------------------*\
-                         Class demInjector Declaration
+                       Class randomInRegion Declaration
 \*---------------------------------------------------------------------------*/
 
-class demInjector
+class randomInRegion
+:
+    public demInjectionModel
 {
     // Private Data
-
-        //- Injector name
-        const word name_;
-
-        //- Time
-        const Time& time_;
 
         //- Volume to fill
         autoPtr<particleRegion> region_;
@@ -147,10 +144,14 @@ class demInjector
 
 public:
 
+    //- Runtime type information
+    TypeName("randomInRegion");
+
+
     // Constructors
 
         //- Construct from the injector's dictionary
-        demInjector
+        randomInRegion
         (
             const word& name,
             const dictionary& dict,
@@ -158,55 +159,53 @@ public:
             const UList<demMaterial>& materials
         );
 
-        //- No copy construct
-        demInjector(const demInjector&) = delete;
 
-        //- No copy assignment
-        void operator=(const demInjector&) = delete;
+    //- Destructor
+    virtual ~randomInRegion() = default;
 
 
     // Member Functions
 
-        //- Injector name
-        const word& name() const
-        {
-            return name_;
-        }
-
         //- Smallest and largest diameter
-        scalar dMin() const
+        virtual scalar dMin() const
         {
             return dMin_;
         }
-        scalar dMax() const
+        virtual scalar dMax() const
         {
             return dMax_;
         }
 
         //- Species (material indices) injected
-        const labelList& species() const
+        virtual const labelList& species() const
         {
             return species_;
         }
 
         //- Bounds of the region
-        boundBox bounds() const
+        virtual boundBox bounds() const
         {
             return region_->bounds();
         }
 
+        //- Initial velocity of new grains
+        virtual const vector& U0() const
+        {
+            return U0_;
+        }
+
         //- Mass that should have been injected by time t
-        scalar massDue(const scalar t) const;
+        virtual scalar massDue(const scalar t) const;
 
         //- Mass injected so far
-        scalar injectedMass() const
+        virtual scalar injectedMass() const
         {
             return injectedMass_;
         }
 
         //- Append the grains due by the current time to newX, newD and
         //  newSpecies, away from the grains (x, d) and the walls
-        void inject
+        virtual void inject
         (
             const UList<point>& x,
             const UList<scalar>& d,
@@ -216,25 +215,20 @@ public:
             DynamicList<label>& newSpecies
         );
 
-        //- Initial velocity of new grains
-        const vector& U0() const
-        {
-            return U0_;
-        }
-
 
     // Restart
 
         //- Write the state into a dictionary
-        void writeState(dictionary& dict) const;
+        virtual void writeState(dictionary& dict) const;
 
         //- Read the state from a dictionary (if present)
-        void readState(const dictionary& dict);
+        virtual void readState(const dictionary& dict);
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demInjectionModels
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
