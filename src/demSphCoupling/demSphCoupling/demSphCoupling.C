@@ -27,6 +27,7 @@ License
 
 #include "demSphCoupling.H"
 #include "checkKeywords.H"
+#include "readBounded.H"
 #include "sphCloud.H"
 #include "demCloud.H"
 #include "cubicSpline.H"
@@ -51,26 +52,6 @@ Foam::scalar Foam::demSphCoupling::wallClock()
 {
     using namespace std::chrono;
     return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-
-Foam::scalar Foam::demSphCoupling::readBounded
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const scalar lower,
-    const scalar upper
-)
-{
-    const scalar value = dict.getOrDefault<scalar>(key, deflt);
-    if (!(value > lower && value <= upper))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' must be in (" << lower << ", "
-            << upper << "], got " << value << exit(FatalIOError);
-    }
-    return value;
 }
 
 
@@ -108,7 +89,7 @@ void Foam::demSphCoupling::exchange(const Kernel& kernel)
     // support cuts it (a corner's second wall is not counted)
     const wallList& walls = grains_.walls();
     const bool cut = openFractionAtWalls_ && walls.size();
-    const kernelWallShare& share = wallShare_;
+    const kernelCutFraction& share = kernelCut_;
     const scalar R = share.support();
     auto openFraction = [cut, &walls, &share, R](const point& p)
     {
@@ -128,48 +109,6 @@ void Foam::demSphCoupling::exchange(const Kernel& kernel)
         kernel, epsMin_, fluid_.positions(), grains_.positions(),
         fluid_.eps(), fluid_.gradEps()
     );
-}
-
-
-Foam::grainFluidForce Foam::demSphCoupling::readForce() const
-{
-    const word law
-    (
-        dict_.getOrDefault<word>("wetness", "submergedFraction")
-    );
-
-    if (law == "submergedFraction")
-    {
-        for (const word key : {"shepardDry", "shepardWet"})
-        {
-            if (dict_.found(key, keyType::LITERAL))
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "'" << key << "' belongs to 'wetness shepardRamp'"
-                    << " and has no effect with 'wetness " << law
-                    << "' in " << dict_.name() << exit(FatalIOError);
-            }
-        }
-        return grainFluidForce
-        (
-            drag_(), fluid_.rho0(), fluid_.nu(), fluid_.g(), wallShare_
-        );
-    }
-    if (law == "shepardRamp")
-    {
-        return grainFluidForce
-        (
-            drag_(), fluid_.rho0(), fluid_.nu(), fluid_.g(),
-            readBounded(dict_, "shepardDry", 0.2, 0, 1),
-            readBounded(dict_, "shepardWet", 0.8, 0, 1)
-        );
-    }
-
-    FatalIOErrorInFunction(dict_)
-        << "unknown 'wetness " << law << "' in " << dict_.name()
-        << ": valid are submergedFraction, shepardRamp" << exit(FatalIOError);
-
-    return grainFluidForce(drag_(), 0, 0, Zero);
 }
 
 
@@ -198,8 +137,9 @@ Foam::demSphCoupling::demSphCoupling
     ),
     drag_(dragModel::New(dict_)),
     epsMin_(readBounded(dict_, "epsMin", 0.3, 0, 1)),
-    wallShare_(fluid.kernel()),
-    force_(readForce()),
+    kernelCut_(fluid.kernel()),
+    wetness_(wetnessModel::New(dict_, kernelCut_)),
+    force_(drag_(), fluid.rho0(), fluid.nu(), fluid.g(), wetness_()),
     writeFields_(dict_.getOrDefault<bool>("writeFields", true)),
     openFractionAtWalls_
     (
@@ -226,11 +166,19 @@ Foam::demSphCoupling::demSphCoupling
             "writeFields", "holdFluidDensity", "openFractionAtWalls",
             "updateInterval"
         });
-        const wordList models
+        for
         (
-            dragModel::dictionaryConstructorTablePtr_->sortedToc()
-        );
-        for (const word& model : models)
+            const word& model
+          : dragModel::dictionaryConstructorTablePtr_->sortedToc()
+        )
+        {
+            valid.append(model + "Coeffs");
+        }
+        for
+        (
+            const word& model
+          : wetnessModel::dictionaryConstructorTablePtr_->sortedToc()
+        )
         {
             valid.append(model + "Coeffs");
         }
@@ -246,15 +194,9 @@ Foam::demSphCoupling::demSphCoupling
 
     Info<< "DEM-SPH coupling: drag " << drag_->type()
         << ", epsMin " << epsMin_
-        << ", wetness "
-        << (force_.submergedFraction() ? "submergedFraction" : "shepardRamp");
-    if (!force_.submergedFraction())
-    {
-        Info<< " (Shepard sum dry/wet " << force_.shepardDry() << "/"
-            << force_.shepardWet() << ")";
-    }
-    Info
-        << ", kernel support " << fluid.kernel().support()
+        << ", wetness ";
+    wetness_->writeInfo(Info);
+    Info<< ", kernel support " << fluid.kernel().support()
         << ", holdFluidDensity " << Switch(holdFluidDensity_)
         << ", openFractionAtWalls " << Switch(openFractionAtWalls_)
         << ", updateInterval " << updateInterval_

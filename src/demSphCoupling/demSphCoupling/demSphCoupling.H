@@ -47,78 +47,50 @@ Description
 
     V_a = m_a/rhoBar_a, W the fluid's kernel.  Grains near the free surface
     get a fraction w of the force from the Shepard sum S_i = sum_a V_a W_ai
-    (see grainFluidForce): by default the submerged volume fraction of the
-    sphere under a plane surface that gives this S_i (wetness
-    submergedFraction), or a linear ramp of S_i (wetness shepardRamp).  Dry
-    grains (w = 0) exchange nothing.
-    The numerics live in demSphInteraction (plain arrays, tested alone).
+    (wetnessModel: submergedFraction or shepardRamp); dry grains (w = 0)
+    exchange nothing.  Near the grains' walls S_i is divided by the open
+    fraction of the kernel, 1 - gamma(d) at the nearest wall's distance d
+    (kernelCutFraction), so that a grain on a wall under water gets its
+    full buoyancy.  The numerics live in localAveraging (plain arrays,
+    tested alone).
+
+    holdFluidDensity (sphCloud's pressureGradient fluidDensity only): at
+    each update the fluid's rhoBar_a is scaled by eps_new/eps_old, so that
+    the grains' motion through a fluid particle's kernel does not compress
+    the fluid (the grains get F_D/eps - V rho_f g, model B: they do no work
+    against the fluid's pressure).  The fluid's mass is never changed.
 
     update() is called once per fluid step, after ++runTime and before
     fluid.evolve() and grains.evolve(): the forces of the state at the start
     of the step act over the whole step (the DEM sub-cycles hold them
-    fixed; the drag relaxation time m/K of mm grains is >~ 1e-3 s, far
-    above the SPH step).
+    fixed).  With updateInterval N the exchange is recomputed every N fluid
+    steps and held in between (keep N dt far below the grains' drag
+    relaxation time m/K); the count restarts at the first step after each
+    write time, so that a restarted run updates on the same steps.  A fluid
+    created with initialFluid fluidFractionFromGrains gets the fluid
+    fraction of the grains at construction.
 
-    A fluid created with initialFluid fluidFractionFromGrains (see
-    sphCloud) gets the fluid fraction of the grains at construction.
-    Wall-clock time spent in update() is accumulated (elapsedTime()) and
-    printed with the run's share at write times.
+    With writeFields the grain-side state of the last exchange goes to
+    <time>/coupling/ at write times: id, eps, Uf, Fint, wetness, in the
+    grains' storage order of that exchange (diagnostics, not read on
+    restart).
 
 Usage
     constant/couplingProperties:
-    \verbatim
-        dragModel       diFelice;   // diFelice | schillerNaumann | stokes
-        epsMin          0.3;        // optional, floor of the fluid fraction
-        wetness         submergedFraction;  // optional, or shepardRamp
-        shepardDry      0.2;        // shepardRamp only, dry below this S
-        shepardWet      0.8;        // shepardRamp only, wet above it
-        openFractionAtWalls true;   // optional, see below
-        updateInterval  1;          // optional, fluid steps per update
-        writeFields     true;       // optional, fields in <time>/coupling
-        holdFluidDensity true;      // optional, see below
-    \endverbatim
+    \table
+        Property            | Description                         | Required | Default
+        dragModel           | diFelice, schillerNaumann or stokes | yes      |
+        epsMin              | floor of the fluid fraction         | no       | 0.3
+        wetness             | wetnessModel                        | no       | submergedFraction
+        openFractionAtWalls | wetness of the open kernel at walls | no       | true
+        updateInterval      | fluid steps per update              | no       | 1
+        writeFields         | fields in <time>/coupling           | no       | true
+        holdFluidDensity    | see above                           | no       | true
+    \endtable
 
-    holdFluidDensity (default true; sphCloud's pressureGradient
-    fluidDensity only): at each update the fluid's rhoBar_a is scaled by
-    eps_new/eps_old, so that the grains' motion through a fluid particle's
-    kernel does not compress the fluid (its density rhoBar/eps follows the
-    fluid's own motion only).  The grains get F_D/eps - V rho_f g (model B):
-    they do no work against the fluid's pressure, so a compression by their
-    motion would be energy from nowhere.  Measured in the two-phase dam
-    break (tutorials/damBreakParticles): with false the water film over the
-    spreading bed reaches 3-4 m/s and 1.3-2 rho0, twice the speed of the
-    same water without beads.  The fluid's mass is never changed.
-
-    epsMin: random close packing of spheres leaves eps = 0.36; the point-
-    sampled kernel sum scatters below that in a dense bed, and eps enters
-    the drag as eps^(1 - chi) (chi up to 3.7) and the fluid's equation of
-    state as 1/eps.  The floor 0.3 bounds both (0.3^-2.7 = 26).
-
-    openFractionAtWalls (default true): the wetness of a grain near the
-    grains' walls is taken of S_i divided by the open fraction of its kernel,
-    1 - gamma(d) at the nearest wall's distance d (kernelWallShare; one
-    wall query of the kernel support, only for grains whose wetness it can
-    change).  Without it a grain under water on a wall gets about half its
-    buoyancy (S_i ~ 1/2 there): measured in the drum separator, PP grains
-    on the shell felt 0.67 of their buoyancy and stayed down.
-
-    updateInterval N (default 1, the paper's: every fluid step): the
-    exchange is recomputed every N fluid steps and held in between (fluid
-    and grain fields follow their particles through reorders and removals;
-    particles injected in between get eps = 1 and no force until the next
-    update, holdFluidDensity absorbs the jump of eps then).  That holds the
-    drag for N dt: keep N dt far below the grains' drag relaxation time
-    m/K (0.09 s for the drum's PP, 1.2e-4 s steps).  The count restarts at
-    the first step after each write time, so that a run restarted from a
-    write time updates on the same steps as one that was never stopped.
-
-    With writeFields, at write times the grain-side state of the last
-    exchange (of its step's start) goes to <time>/coupling/: eps, Uf (fluid
-    velocity at the grain), Fint (force on the grain), wetness, in the
-    grains' storage order of that exchange, with their ids (match the
-    grains' own fields by id: grains injected or removed since are not
-    there, or still are).  Diagnostics only: not read on restart
-    (update() recomputes everything from the clouds).
+    epsMin bounds the drag (eps^(1 - chi), chi up to 3.7) and the fluid's
+    equation of state (1/eps) where the point-sampled kernel sum scatters
+    below random close packing (eps = 0.36) in a dense bed.
 
 SourceFiles
     demSphCoupling.C
@@ -132,8 +104,9 @@ SourceFiles
 #include "Time.H"
 #include "dragModel.H"
 #include "grainFluidForce.H"
-#include "demSphInteraction.H"
-#include "kernelWallShare.H"
+#include "wetnessModel.H"
+#include "localAveraging.H"
+#include "kernelCutFraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -170,9 +143,12 @@ class demSphCoupling
         //- Floor of the fluid fraction
         const scalar epsMin_;
 
-        //- Share of the fluid's kernel beyond a plane (walls, the free
-        //  surface)
-        const kernelWallShare wallShare_;
+        //- Fraction of the fluid's kernel a plane cuts off (walls, the
+        //  free surface)
+        const kernelCutFraction kernelCut_;
+
+        //- Wetness law
+        autoPtr<wetnessModel> wetness_;
 
         //- Force on one grain
         const grainFluidForce force_;
@@ -184,7 +160,7 @@ class demSphCoupling
         const bool openFractionAtWalls_;
 
         //- The exchange on plain arrays (owns the neighbour search)
-        demSphInteraction exchange_;
+        localAveraging exchange_;
 
         //- SPH volumes m_a/rhoBar_a of the fluid particles
         DynamicList<scalar> Vf_;
@@ -221,19 +197,6 @@ class demSphCoupling
 
         //- Wall-clock seconds (steady clock)
         static scalar wallClock();
-
-        //- Read a scalar in (lower, upper], else FatalIOError
-        static scalar readBounded
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar deflt,
-            const scalar lower,
-            const scalar upper
-        );
-
-        //- The force on one grain with the wetness law of the dictionary
-        grainFluidForce readForce() const;
 
         //- The exchange of the current state (no timing, no output)
         void compute();
@@ -294,7 +257,7 @@ public:
         }
 
         //- State of the last exchange (grain-side fields, pair count)
-        const demSphInteraction& exchange() const
+        const localAveraging& exchange() const
         {
             return exchange_;
         }

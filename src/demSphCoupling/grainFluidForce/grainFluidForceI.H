@@ -26,7 +26,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "mathematicalConstants.H"
-#include "error.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -36,51 +35,15 @@ inline Foam::grainFluidForce::grainFluidForce
     const scalar rhoF,
     const scalar nu,
     const vector& g,
-    const scalar shepardDry,
-    const scalar shepardWet
+    const wetnessModel& wetness
 )
 :
     drag_(drag),
     rhoF_(rhoF),
     nu_(nu),
     g_(g),
-    shepardDry_(shepardDry),
-    shepardWet_(shepardWet),
-    surface_(nullptr)
-{
-    if (!(shepardDry_ > 0 && shepardWet_ > shepardDry_))
-    {
-        FatalErrorInFunction
-            << "need 0 < shepardDry < shepardWet, got shepardDry "
-            << shepardDry_ << ", shepardWet " << shepardWet_
-            << exit(FatalError);
-    }
-}
-
-
-inline Foam::grainFluidForce::grainFluidForce
-(
-    const dragModel& drag,
-    const scalar rhoF,
-    const scalar nu,
-    const vector& g,
-    const kernelWallShare& surface
-)
-:
-    drag_(drag),
-    rhoF_(rhoF),
-    nu_(nu),
-    g_(g),
-    shepardDry_(0),
-    shepardWet_(1),
-    surface_(&surface)
-{
-    if (!(surface.support() > 0))
-    {
-        FatalErrorInFunction
-            << "submergedFraction wetness needs a kernel" << exit(FatalError);
-    }
-}
+    wetness_(wetness)
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -109,40 +72,21 @@ inline const Foam::vector& Foam::grainFluidForce::g() const
 }
 
 
-inline Foam::scalar Foam::grainFluidForce::shepardDry() const
+inline const Foam::wetnessModel& Foam::grainFluidForce::wetnessLaw() const
 {
-    return shepardDry_;
-}
-
-
-inline Foam::scalar Foam::grainFluidForce::shepardWet() const
-{
-    return shepardWet_;
-}
-
-
-inline bool Foam::grainFluidForce::submergedFraction() const
-{
-    return surface_;
+    return wetness_;
 }
 
 
 inline Foam::scalar Foam::grainFluidForce::drySum(const scalar d) const
 {
-    return surface_ ? (*surface_)(0.5*d) : shepardDry_;
+    return wetness_.drySum(d);
 }
 
 
 inline Foam::scalar Foam::grainFluidForce::wetSum(const scalar d) const
 {
-    return surface_ ? 1 - (*surface_)(0.5*d) : shepardWet_;
-}
-
-
-inline Foam::scalar Foam::grainFluidForce::wetness(const scalar S) const
-{
-    const scalar w = (S - shepardDry_)/(shepardWet_ - shepardDry_);
-    return w < 0 ? 0 : (w > 1 ? 1 : w);
+    return wetness_.wetSum(d);
 }
 
 
@@ -152,27 +96,7 @@ inline Foam::scalar Foam::grainFluidForce::wetness
     const scalar d
 ) const
 {
-    if (!surface_)
-    {
-        return wetness(S);
-    }
-
-    // Depth of the centre under a plane surface with this Shepard sum
-    const scalar r = 0.5*d;
-    const kernelWallShare& gamma = *surface_;
-    if (S <= gamma(r))
-    {
-        return 0;
-    }
-    if (S >= 1 - gamma(r))
-    {
-        return 1;
-    }
-    const scalar z = S >= 0.5 ? gamma.distance(1 - S) : -gamma.distance(S);
-
-    // Submerged volume fraction of the sphere (spherical cap)
-    const scalar zeta = z < -r ? -1 : (z > r ? 1 : z/r);
-    return 0.25*sqr(1 + zeta)*(2 - zeta);
+    return wetness_.wetness(S, d);
 }
 
 
@@ -182,7 +106,7 @@ inline bool Foam::grainFluidForce::needsOpenFraction
     const scalar d
 ) const
 {
-    return 2*S > drySum(d) && S < wetSum(d);
+    return wetness_.needsOpenFraction(S, d);
 }
 
 

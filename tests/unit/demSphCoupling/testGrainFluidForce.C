@@ -32,6 +32,8 @@ Description
 #include <gtest/gtest.h>
 
 #include "grainFluidForce.H"
+#include "shepardRamp.H"
+#include "submergedFraction.H"
 #include "testKernel.H"
 #include "diFelice.H"
 #include "IStringStream.H"
@@ -57,7 +59,8 @@ TEST(grainFluidForce, buoyancyOfAGrainAtRestInStillFluid)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
     const vector g(0, -9.81, 0);
-    grainFluidForce force(drag, 1000, 1e-6, g);
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, g, ramp);
 
     const scalar d = 0.003;
     const vector F = force.F(d, 0.8, vector::zero, 1);
@@ -71,7 +74,8 @@ TEST(grainFluidForce, buoyancyOfAGrainAtRestInStillFluid)
 TEST(grainFluidForce, dragIsDividedByEps)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector::zero);
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector::zero, ramp);
 
     const scalar d = 0.0027, eps = 0.6;
     const vector Ur(0.02, 0, 0);
@@ -84,13 +88,14 @@ TEST(grainFluidForce, dragIsDividedByEps)
 TEST(grainFluidForce, wetnessRamp)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81));
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81), ramp);
 
-    EXPECT_EQ(force.wetness(0), 0);
-    EXPECT_EQ(force.wetness(0.2), 0);
-    EXPECT_NEAR(force.wetness(0.5), 0.5, 1e-15);
-    EXPECT_EQ(force.wetness(0.8), 1);
-    EXPECT_EQ(force.wetness(1.05), 1);
+    EXPECT_EQ(ramp.wetness(0), 0);
+    EXPECT_EQ(ramp.wetness(0.2), 0);
+    EXPECT_NEAR(ramp.wetness(0.5), 0.5, 1e-15);
+    EXPECT_EQ(ramp.wetness(0.8), 1);
+    EXPECT_EQ(ramp.wetness(1.05), 1);
 
     // Half-immersed grain: half of the buoyancy; dry grain: nothing
     const scalar d = 0.004;
@@ -106,9 +111,10 @@ TEST(grainFluidForce, submergedFractionWetness)
     dragModels::diFelice drag(dragDict("diFelice"));
     const scalar h = 0.016, d = 0.0035, r = d/2;
     testCubicSpline kernel(h);
-    const kernelWallShare gamma(kernel);
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81), gamma);
-    ASSERT_TRUE(force.submergedFraction());
+    const kernelCutFraction gamma(kernel);
+    const wetnessModels::submergedFraction submerged(gamma);
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81), submerged);
+    ASSERT_TRUE(isA<wetnessModels::submergedFraction>(force.wetnessLaw()));
 
     // Dry and wet limits: the centre r above and r below a plane surface
     EXPECT_NEAR(force.drySum(d), gamma(r), 1e-15);
@@ -152,7 +158,7 @@ TEST(grainFluidForce, badShepardThresholdsAreFatal)
     FatalError.throwExceptions();
     EXPECT_THROW
     (
-        grainFluidForce(drag, 1000, 1e-6, vector::zero, 0.5, 0.4),
+        wetnessModels::shepardRamp(0.5, 0.4),
         Foam::error
     );
     FatalError.dontThrowExceptions();

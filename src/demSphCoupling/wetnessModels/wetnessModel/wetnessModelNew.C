@@ -25,65 +25,35 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "kernelWallShare.H"
+#include "wetnessModel.H"
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::kernelWallShare::kernelWallShare()
-:
-    support_(0),
-    invStep_(0),
-    gamma_()
-{}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::scalar Foam::kernelWallShare::operator()(const scalar d) const
+Foam::autoPtr<Foam::wetnessModel> Foam::wetnessModel::New
+(
+    const dictionary& dict,
+    const kernelCutFraction& cut
+)
 {
-    if (!(d < support_))
+    const word modelType
+    (
+        dict.getOrDefault<word>("wetness", "submergedFraction")
+    );
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
     {
-        return 0;
+        FatalIOErrorInLookup
+        (
+            dict,
+            "wetness",
+            modelType,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
     }
 
-    const scalar x = (d > 0 ? d : 0)*invStep_;
-    const label k = label(x);
-    if (k >= gamma_.size() - 1)
-    {
-        return 0;       // d within round-off of the support
-    }
-    const scalar t = x - k;
-    return (1 - t)*gamma_[k] + t*gamma_[k + 1];
-}
-
-
-Foam::scalar Foam::kernelWallShare::distance(const scalar g) const
-{
-    if (gamma_.empty() || !(g > 0))
-    {
-        return support_;
-    }
-    if (g >= gamma_[0])
-    {
-        return 0;
-    }
-
-    // gamma_ decreases: the interval k with gamma_[k] > g >= gamma_[k+1]
-    label lo = 0, hi = gamma_.size() - 1;
-    while (hi - lo > 1)
-    {
-        const label mid = (lo + hi)/2;
-        if (gamma_[mid] > g)
-        {
-            lo = mid;
-        }
-        else
-        {
-            hi = mid;
-        }
-    }
-    const scalar t = (gamma_[lo] - g)/(gamma_[lo] - gamma_[hi]);
-    return (lo + t)/invStep_;
+    return autoPtr<wetnessModel>(cstrIter()(dict, cut));
 }
 
 

@@ -25,14 +25,14 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "demSphInteraction.H"
+#include "localAveraging.H"
 #include "mathematicalConstants.H"
 #include "boundBox.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class Kernel, class OpenFraction>
-void Foam::demSphInteraction::compute
+void Foam::localAveraging::compute
 (
     const Kernel& kernel,
     const scalar epsMin,
@@ -220,7 +220,7 @@ void Foam::demSphInteraction::compute
 
 
 template<class Kernel>
-void Foam::demSphInteraction::fluidFractionGradient
+void Foam::localAveraging::fluidFractionGradient
 (
     const Kernel& kernel,
     const scalar epsMin,

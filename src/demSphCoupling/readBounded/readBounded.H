@@ -23,17 +23,52 @@ License
     You should have received a copy of the GNU General Public License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
+Function
+    Foam::readBounded
+
+Description
+    Read an optional scalar entry that must lie in (lower, upper]; a value
+    outside is a FatalIOError naming the entry and the bounds.
+
+SourceFiles
+    readBounded.H
+
 \*---------------------------------------------------------------------------*/
 
-#include "demSphInteraction.H"
+#ifndef readBounded_H
+#define readBounded_H
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+#include "dictionary.H"
 
-Foam::demSphInteraction::demSphInteraction()
-:
-    // Placeholder cell size: compute() sets the kernel support
-    grainCells_(1)
-{}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+namespace Foam
+{
+
+//- The entry key of dict (default deflt), in (lower, upper]
+inline scalar readBounded
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lower,
+    const scalar upper
+)
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    if (!(value > lower && value <= upper))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' must be in (" << lower << ", "
+            << upper << "], got " << value << exit(FatalIOError);
+    }
+    return value;
+}
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
 
 // ************************************************************************* //

@@ -25,47 +25,15 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "kernelWallShare.H"
-#include "mathematicalConstants.H"
+#include "localAveraging.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-template<class Kernel>
-Foam::kernelWallShare::kernelWallShare
-(
-    const Kernel& kernel,
-    const label nTable
-)
+Foam::localAveraging::localAveraging()
 :
-    support_(kernel.support()),
-    invStep_(nTable/kernel.support()),
-    gamma_(nTable + 1, Zero)
-{
-    const scalar step = support_/nTable;
-
-    // Area integral A(z) = 2 pi int_z^R W(r) r dr, from R inwards
-    scalarList A(nTable + 1, Zero);
-    scalar g1 = 0;
-    for (label k = nTable - 1; k >= 0; --k)
-    {
-        const scalar g0 =
-            constant::mathematical::twoPi*kernel.W(k*step)*k*step;
-        A[k] = A[k + 1] + 0.5*step*(g0 + g1);
-        g1 = g0;
-    }
-
-    // gamma(d) = int_d^R A(z) dz, from R inwards
-    for (label k = nTable - 1; k >= 0; --k)
-    {
-        gamma_[k] = gamma_[k + 1] + 0.5*step*(A[k] + A[k + 1]);
-    }
-
-    const scalar scale = 0.5/gamma_[0];
-    for (scalar& g : gamma_)
-    {
-        g *= scale;
-    }
-}
+    // Placeholder cell size: compute() sets the kernel support
+    grainCells_(1)
+{}
 
 
 // ************************************************************************* //

@@ -32,10 +32,12 @@ Description
 
 #include <gtest/gtest.h>
 
-#include "demSphInteraction.H"
+#include "localAveraging.H"
+#include "shepardRamp.H"
+#include "submergedFraction.H"
 #include "diFelice.H"
 #include "testKernel.H"
-#include "kernelWallShare.H"
+#include "kernelCutFraction.H"
 #include "Random.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
@@ -114,10 +116,11 @@ struct grainSet
 }
 
 
-TEST(demSphInteraction, exchangedMomentumSumsToZero)
+TEST(localAveraging, exchangedMomentumSumsToZero)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, -9.81, 0));
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, -9.81, 0), ramp);
 
     const scalar h = 0.0054;
 
@@ -143,7 +146,7 @@ TEST(demSphInteraction, exchangedMomentumSumsToZero)
             rnd
         );
 
-        demSphInteraction exchange;
+        localAveraging exchange;
         exchange.compute
         (
             kernel, 0.3, force,
@@ -182,10 +185,11 @@ TEST(demSphInteraction, exchangedMomentumSumsToZero)
 }
 
 
-TEST(demSphInteraction, fluidFractionOfALatticeOfGrains)
+TEST(localAveraging, fluidFractionOfALatticeOfGrains)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector::zero);
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector::zero, ramp);
 
     // Grains d = 3 mm on a simple cubic lattice of spacing s = 4 mm:
     // solid fraction pi/6 (d/s)^3 = 0.2209; fluid (h = 5.4 mm) on a
@@ -199,7 +203,7 @@ TEST(demSphInteraction, fluidFractionOfALatticeOfGrains)
     scalarField dg(grainPts.x.size(), d);
     vectorField Fg(grainPts.x.size(), Zero);
 
-    demSphInteraction exchange;
+    localAveraging exchange;
     exchange.compute
     (
         kernel, 0.3, force,
@@ -236,13 +240,14 @@ TEST(demSphInteraction, fluidFractionOfALatticeOfGrains)
 }
 
 
-TEST(demSphInteraction, fluidFractionGradientMatchesFiniteDifferences)
+TEST(localAveraging, fluidFractionGradientMatchesFiniteDifferences)
 {
     // grad eps_a = -sum_i V_i grad_a W_ai (the fluid's fluidDensity
     // continuity and its drift of eps use it) against central differences
     // of eps_a over the fluid position, floor not reached
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector::zero);
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector::zero, ramp);
     const scalar h = 0.004, d = 0.003;
     testCubicSpline kernel(h);
 
@@ -270,7 +275,7 @@ TEST(demSphInteraction, fluidFractionGradientMatchesFiniteDifferences)
     vectorField f(xf.size());
     vectorField gradEps(xf.size());
 
-    demSphInteraction exchange;
+    localAveraging exchange;
     auto epsAt = [&](const pointField& pts)
     {
         exchange.compute
@@ -308,10 +313,11 @@ TEST(demSphInteraction, fluidFractionGradientMatchesFiniteDifferences)
 }
 
 
-TEST(demSphInteraction, shepardInterpolationIsExactForUniformFields)
+TEST(localAveraging, shepardInterpolationIsExactForUniformFields)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector::zero);
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector::zero, ramp);
 
     const scalar h = 0.005;
 
@@ -332,7 +338,7 @@ TEST(demSphInteraction, shepardInterpolationIsExactForUniformFields)
         50, boundBox(point(0.01, 0.01, 0.01), point(0.04, 0.04, 0.04)), 1e-5, rnd
     );
 
-    demSphInteraction exchange;
+    localAveraging exchange;
     exchange.compute
     (
         kernel, 0.3, force,
@@ -349,10 +355,11 @@ TEST(demSphInteraction, shepardInterpolationIsExactForUniformFields)
 }
 
 
-TEST(demSphInteraction, grainsWithoutFluidExchangeNothing)
+TEST(localAveraging, grainsWithoutFluidExchangeNothing)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81));
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81), ramp);
 
     const scalar h = 0.005;
 
@@ -365,7 +372,7 @@ TEST(demSphInteraction, grainsWithoutFluidExchangeNothing)
         20, boundBox(point(0, 0, 0.1), point(0.03, 0.03, 0.13)), 0.003, rnd
     );
 
-    demSphInteraction exchange;
+    localAveraging exchange;
     exchange.compute
     (
         kernel, 0.3, force,
@@ -393,7 +400,7 @@ TEST(demSphInteraction, grainsWithoutFluidExchangeNothing)
 }
 
 
-TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
+TEST(localAveraging, grainOnAWallUnderWaterGetsItsFullBuoyancy)
 {
     // Still water over a floor z = 0 (fluid lattice from dx/2 up), grains
     // of 3 mm on the floor and deep inside.  The floor cuts the kernel of
@@ -402,11 +409,12 @@ TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
     const vector g(0, 0, -9.81);
     const scalar rhoF = 1000;
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, rhoF, 1e-6, g);
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, rhoF, 1e-6, g, ramp);
 
     const scalar h = 0.005, d = 0.003, L = 0.06;
     testCubicSpline kernel(h);
-    const kernelWallShare gamma(kernel);
+    const kernelCutFraction gamma(kernel);
     fluidLattice fluid(h/1.3, vector(L, L, 0.04));
 
     pointField xg({point(L/2, L/2, d/2), point(L/2, L/2, 0.02)});
@@ -416,7 +424,7 @@ TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
     const scalar B = pi/6*pow3(d)*rhoF*mag(g);
 
     // Without the floor's cut: the grain on it is half wet
-    demSphInteraction exchange;
+    localAveraging exchange;
     exchange.compute
     (
         kernel, 0.3, force,
@@ -469,7 +477,7 @@ TEST(demSphInteraction, grainOnAWallUnderWaterGetsItsFullBuoyancy)
 }
 
 
-TEST(demSphInteraction, lightGrainFloatsWithItsCentreUnderTheSurface)
+TEST(localAveraging, lightGrainFloatsWithItsCentreUnderTheSurface)
 {
     // Still water on a lattice up to the plane z = H (top layer dx/2
     // under it).  A PP grain (950 kg/m3, d = 3.5 mm) is in equilibrium
@@ -483,9 +491,11 @@ TEST(demSphInteraction, lightGrainFloatsWithItsCentreUnderTheSurface)
     const scalar h = 0.005, dx = h/1.3, d = 0.0035, r = d/2;
     const scalar L = 13*dx, H = 10*dx;
     testCubicSpline kernel(h);
-    const kernelWallShare gamma(kernel);
-    grainFluidForce force(drag, rhoF, 1e-6, g, gamma);
-    grainFluidForce ramp(drag, rhoF, 1e-6, g);
+    const kernelCutFraction gamma(kernel);
+    const wetnessModels::submergedFraction submerged(gamma);
+    grainFluidForce force(drag, rhoF, 1e-6, g, submerged);
+    const wetnessModels::shepardRamp shepard;
+    grainFluidForce ramp(drag, rhoF, 1e-6, g, shepard);
     fluidLattice fluid(dx, vector(L, L, H));
 
     // Depth of the centre at which the cap fraction is rhoP/rhoF
@@ -503,7 +513,7 @@ TEST(demSphInteraction, lightGrainFloatsWithItsCentreUnderTheSurface)
     const scalar V = pi/6*pow3(d);
     auto floatHeight = [&](const grainFluidForce& f)
     {
-        demSphInteraction exchange;
+        localAveraging exchange;
         pointField xg(1);
         scalarField dg(1, d);
         vectorField Ug(1, Zero), Fg(1, Zero);
@@ -544,10 +554,11 @@ TEST(demSphInteraction, lightGrainFloatsWithItsCentreUnderTheSurface)
 }
 
 
-TEST(demSphInteraction, fluidFractionFloor)
+TEST(localAveraging, fluidFractionFloor)
 {
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81));
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, 0, -9.81), ramp);
 
     // Grains overlapping far beyond any packing: eps_a = epsMin, and the
     // force stays finite
@@ -561,7 +572,7 @@ TEST(demSphInteraction, fluidFractionFloor)
         0.003, rnd
     );
 
-    demSphInteraction exchange;
+    localAveraging exchange;
     exchange.compute
     (
         kernel, 0.3, force,
@@ -583,11 +594,12 @@ TEST(demSphInteraction, fluidFractionFloor)
 }
 
 
-TEST(demSphInteraction, independentOfTheThreadCount)
+TEST(localAveraging, independentOfTheThreadCount)
 {
 #ifdef _OPENMP
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, -9.81, 0));
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, -9.81, 0), ramp);
 
     const scalar h = 0.0054;
 
@@ -612,7 +624,7 @@ TEST(demSphInteraction, independentOfTheThreadCount)
     for (label run = 0; run < 3; ++run)
     {
         omp_set_num_threads(threads[run]);
-        demSphInteraction exchange;
+        localAveraging exchange;
         exchange.compute
         (
             kernel, 0.3, force,
@@ -639,12 +651,13 @@ TEST(demSphInteraction, independentOfTheThreadCount)
 }
 
 
-TEST(demSphInteraction, repeatedComputeIsReproducible)
+TEST(localAveraging, repeatedComputeIsReproducible)
 {
     // Storage reused between calls (and shrinking clouds) gives the same
     // results as a fresh object
     dragModels::diFelice drag(dragDict("diFelice"));
-    grainFluidForce force(drag, 1000, 1e-6, vector(0, -9.81, 0));
+    const wetnessModels::shepardRamp ramp;
+    grainFluidForce force(drag, 1000, 1e-6, vector(0, -9.81, 0), ramp);
 
     const scalar h = 0.0054;
 
@@ -660,7 +673,7 @@ TEST(demSphInteraction, repeatedComputeIsReproducible)
         100, boundBox(point(0, 0, 0), point(0.04, 0.04, 0.04)), 0.003, rnd
     );
 
-    demSphInteraction reused;
+    localAveraging reused;
     reused.compute
     (
         kernel, 0.3, force, fluid.x, fluid.V, fluid.U,
@@ -673,7 +686,7 @@ TEST(demSphInteraction, repeatedComputeIsReproducible)
     );
     const vectorField f1(fluid.f), F1(small.F);
 
-    demSphInteraction fresh;
+    localAveraging fresh;
     fresh.compute
     (
         kernel, 0.3, force, fluid.x, fluid.V, fluid.U,

@@ -24,7 +24,7 @@ License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Class
-    Foam::demSphInteraction
+    Foam::localAveraging
 
 Description
     The local-averaging exchange between SPH fluid particles (a, b) and DEM
@@ -39,7 +39,7 @@ Description
       - interaction force on the grain (grainFluidForce):
             F_i = w(S_i/o_i) (F_D/eps_i - V_i rho_f g)
         with o_i in [1/2, 1] the open fraction of the grain's kernel that
-        the walls leave (1 - kernelWallShare of the nearest wall), given by
+        the walls leave (1 - kernelCutFraction of the nearest wall), given by
         the caller and asked only where it can change w
       - its reaction on the fluid:
             f_a = - sum_i V_a W_ai / S_i F_i
@@ -65,13 +65,13 @@ Description
     pair counts have peaked.
 
 SourceFiles
-    demSphInteraction.C
-    demSphInteractionTemplates.C
+    localAveraging.C
+    localAveragingTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef demSphInteraction_H
-#define demSphInteraction_H
+#ifndef localAveraging_H
+#define localAveraging_H
 
 #include "cellLinkedList.H"
 #include "neighbourList.H"
@@ -84,10 +84,10 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                      Class demSphInteraction Declaration
+                       Class localAveraging Declaration
 \*---------------------------------------------------------------------------*/
 
-class demSphInteraction
+class localAveraging
 {
     // Private Data
 
@@ -151,7 +151,7 @@ public:
     // Constructors
 
         //- Construct empty (storage is sized by the first compute)
-        demSphInteraction();
+        localAveraging();
 
 
     // Member Functions
@@ -255,7 +255,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #ifdef NoRepository
-    #include "demSphInteractionTemplates.C"
+    #include "localAveragingTemplates.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

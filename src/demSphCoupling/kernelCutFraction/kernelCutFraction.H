@@ -24,11 +24,11 @@ License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Class
-    Foam::kernelWallShare
+    Foam::kernelCutFraction
 
 Description
-    The share of a kernel's volume that lies beyond a plane at distance d
-    from its centre,
+    The fraction of a kernel's volume that a plane at distance d from its
+    centre cuts off (the part beyond the plane),
 
     \f[
         \gamma(d) = \int_{z > d} W(|x|) \, dV
@@ -46,13 +46,13 @@ Description
     Lookup is linear interpolation: no allocation, thread-safe.
 
 SourceFiles
-    kernelWallShare.C
-    kernelWallShareTemplates.C
+    kernelCutFraction.C
+    kernelCutFractionTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef kernelWallShare_H
-#define kernelWallShare_H
+#ifndef kernelCutFraction_H
+#define kernelCutFraction_H
 
 #include "scalarList.H"
 
@@ -62,10 +62,10 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                       Class kernelWallShare Declaration
+                      Class kernelCutFraction Declaration
 \*---------------------------------------------------------------------------*/
 
-class kernelWallShare
+class kernelCutFraction
 {
     // Private Data
 
@@ -84,11 +84,11 @@ public:
     // Constructors
 
         //- Construct empty: gamma = 0 everywhere (no kernel yet)
-        kernelWallShare();
+        kernelCutFraction();
 
         //- Tabulate for a kernel
         template<class Kernel>
-        explicit kernelWallShare(const Kernel& kernel, const label nTable = 2000);
+        explicit kernelCutFraction(const Kernel& kernel, const label nTable = 2000);
 
 
     // Member Functions
@@ -115,7 +115,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #ifdef NoRepository
-    #include "kernelWallShareTemplates.C"
+    #include "kernelCutFractionTemplates.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -31,16 +31,16 @@ Description
 
 #include <gtest/gtest.h>
 
-#include "kernelWallShare.H"
+#include "kernelCutFraction.H"
 #include "testKernel.H"
 
 using namespace Foam;
 
-TEST(kernelWallShare, halfAtTheWallNoneBeyondTheSupport)
+TEST(kernelCutFraction, halfAtTheWallNoneBeyondTheSupport)
 {
     const scalar h = 0.004;
     testCubicSpline kernel(h);
-    const kernelWallShare gamma(kernel);
+    const kernelCutFraction gamma(kernel);
 
     EXPECT_EQ(gamma.support(), 2*h);
     EXPECT_NEAR(gamma(0), 0.5, 1e-15);
@@ -59,12 +59,12 @@ TEST(kernelWallShare, halfAtTheWallNoneBeyondTheSupport)
     }
 
     // No kernel: nothing beyond any wall
-    const kernelWallShare none;
+    const kernelCutFraction none;
     EXPECT_EQ(none(0), 0);
 }
 
 
-TEST(kernelWallShare, matchesAVolumeSumOfTheKernel)
+TEST(kernelCutFraction, matchesAVolumeSumOfTheKernel)
 {
     // Midpoint sums of W over cells of h/n with cell faces on the plane
     // z = d, as shares of the sum over all cells (which cancels the
@@ -72,7 +72,7 @@ TEST(kernelWallShare, matchesAVolumeSumOfTheKernel)
     // sums at n = 30: below 2e-5 (the kernel is C2, the error O(1/n^2)).
     const scalar h = 0.004;
     testCubicSpline kernel(h);
-    const kernelWallShare gamma(kernel);
+    const kernelCutFraction gamma(kernel);
 
     const label n = 30;
     const scalar dx = h/n;
@@ -107,11 +107,11 @@ TEST(kernelWallShare, matchesAVolumeSumOfTheKernel)
 }
 
 
-TEST(kernelWallShare, distanceInvertsTheShare)
+TEST(kernelCutFraction, distanceInvertsTheShare)
 {
     const scalar h = 0.004;
     testCubicSpline kernel(h);
-    const kernelWallShare gamma(kernel);
+    const kernelCutFraction gamma(kernel);
 
     for (label k = 0; k <= 190; ++k)
     {
