@@ -36,7 +36,6 @@ License
 #include "scalarIOField.H"
 #include "vectorIOField.H"
 #include <algorithm>
-#include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -47,13 +46,6 @@ namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::scalar Foam::demSphCoupling::wallClock()
-{
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
 
 void Foam::demSphCoupling::write() const
 {
@@ -155,7 +147,7 @@ Foam::demSphCoupling::demSphCoupling
     idsAtUpdate_(),
     elapsed_(0),
     nUpdates_(0),
-    wallStart_(wallClock())
+    wallClock_()
 {
     // Every setting here is optional but the drag model: a misspelt one
     // would be ignored.  Coefficients of any drag model may stay.
@@ -279,7 +271,7 @@ void Foam::demSphCoupling::update()
     }
     stepsSinceUpdate_ = 0;
 
-    const scalar start = wallClock();
+    const scalar start = wallClock_.elapsedTime();
 
     if (holdFluidDensity_)
     {
@@ -294,7 +286,7 @@ void Foam::demSphCoupling::update()
         compute();
     }
 
-    elapsed_ += wallClock() - start;
+    elapsed_ += wallClock_.elapsedTime() - start;
     ++nUpdates_;
 
     if (time_.writeTime())
@@ -310,7 +302,7 @@ void Foam::demSphCoupling::update()
 
 void Foam::demSphCoupling::report(Ostream& os) const
 {
-    const scalar run = wallClock() - wallStart_;
+    const scalar run = wallClock_.elapsedTime();
 
     os  << "Coupling: " << exchange_.nPairs() << " fluid-grain pairs, "
         << elapsed_ << " s in " << nUpdates_ << " updates";

@@ -100,6 +100,7 @@ SourceFiles
 #ifndef demSphCoupling_H
 #define demSphCoupling_H
 
+#include "clockTime.H"
 #include "IOdictionary.H"
 #include "Time.H"
 #include "dragModel.H"
@@ -189,14 +190,12 @@ class demSphCoupling
         //- Number of updates
         label nUpdates_;
 
-        //- Wall clock at construction
-        const scalar wallStart_;
+        //- Wall clock since construction
+        clockTime wallClock_;
 
 
     // Private Member Functions
 
-        //- Wall-clock seconds (steady clock)
-        static scalar wallClock();
 
         //- The exchange of the current state (no timing, no output)
         void compute();

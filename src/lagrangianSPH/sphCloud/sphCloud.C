@@ -31,11 +31,9 @@ License
 #include "checkKeywords.H"
 #include "cubicSpline.H"
 #include "wendlandC2.H"
-#include "particleRegion.H"
+#include "initialFluid.H"
 #include "uniformDimensionedFields.H"
 #include "IFstream.H"
-#include <chrono>
-#include <ctime>
 
 #ifdef _OPENMP
     #include <omp.h>
@@ -50,23 +48,6 @@ namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-double Foam::sphCloud::now()
-{
-    return std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now().time_since_epoch()
-    ).count();
-}
-
-
-double Foam::sphCloud::cpuNow()
-{
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9*ts.tv_nsec;
-}
-
 
 Foam::label Foam::sphCloud::memoryKB(const word& key)
 {
@@ -268,6 +249,42 @@ void Foam::sphCloud::readParameters()
 }
 
 
+void Foam::sphCloud::createInitialFluid()
+{
+    if (!dict_.found("initialFluid"))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "no restart fields in " << time_.timeName()/name()
+            << " and no entry 'initialFluid' to create the fluid from"
+            << exit(FatalIOError);
+    }
+    initialFluid fluid
+    (
+        dict_.subDict("initialFluid"), time_, walls_, eos_, dx_, g_
+    );
+    initialFluidFractionPending_ = fluid.fluidFractionFromGrains();
+
+    const label n = fluid.positions().size();
+    positions_.transfer(fluid.positions());
+    U_.transfer(fluid.U());
+    rho_.transfer(fluid.rho());
+
+    ids_.setSize(n);
+    forAll(ids_, i)
+    {
+        ids_[i] = i;
+    }
+    mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
+    eps_.setSize(n, 1);
+    fInt_.setSize(n, Zero);
+    p_.setSize(n);
+    forAll(p_, i)
+    {
+        p_[i] = eos_.p(rho_[i], eps_[i]);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
@@ -327,6 +344,8 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     searchListValid_(false),
     nRemoved_(0),
     timings_(),
+    wallClock_(),
+    cpuClock_(),
     baseMemory_(memoryKB("VmRSS")),
     vtk_(runTime, "fluid"),
     zones_(dict_, runTime),

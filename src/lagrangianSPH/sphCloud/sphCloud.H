@@ -131,7 +131,6 @@ Usage
 SourceFiles
     sphCloud.C
     sphCloudI.H
-    sphCloudInitialFluid.C
     sphCloudEvolve.C
     sphCloudStateCheck.C
     sphCloudIO.C
@@ -172,6 +171,8 @@ SourceFiles
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
 #include "PtrList.H"
+#include "clockTime.H"
+#include "cpuTime.H"
 
 #ifdef _OPENMP
     #include <omp.h>
@@ -406,6 +407,10 @@ private:
             //- Time split (output is timed in the const write)
             mutable timings timings_;
 
+            //- Wall-clock and CPU timers of the time split
+            clockTime wallClock_;
+            cpuTime cpuClock_;
+
             //- Resident memory before the particles were allocated, kB
             label baseMemory_;
 
@@ -555,12 +560,18 @@ private:
         //- Resident memory, kB (VmRSS or VmHWM of /proc/self/status)
         static label memoryKB(const word& key);
 
-        //- Wall-clock seconds (steady clock)
-        static double now();
+        //- Wall-clock seconds since construction
+        double now() const
+        {
+            return wallClock_.elapsedTime();
+        }
 
-        //- CPU seconds of the process, all threads (for timings on a
-        //  shared machine)
-        static double cpuNow();
+        //- CPU seconds of the process since construction, all threads
+        //  (for timings on a shared machine)
+        double cpuNow() const
+        {
+            return cpuClock_.elapsedCpuTime();
+        }
 
 
 public:

@@ -23,34 +23,34 @@ License
     You should have received a copy of the GNU General Public License
     along with dempsphFoam.  If not, see <http://www.gnu.org/licenses/>.
 
-
 \*---------------------------------------------------------------------------*/
 
-#include "sphCloud.H"
+#include "initialFluid.H"
 #include "particleRegion.H"
+#include "Switch.H"
 
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::sphCloud::createInitialFluid()
+Foam::initialFluid::initialFluid
+(
+    const dictionary& fluidDict,
+    const Time& runTime,
+    const wallList& walls,
+    const taitEquationOfState& eos,
+    const scalar dx,
+    const vector& g
+)
+:
+    positions_(),
+    U_(),
+    rho_(),
+    fluidFractionFromGrains_
+    (
+        fluidDict.lookupOrDefault<Switch>("fluidFractionFromGrains", false)
+    )
 {
-    if (!dict_.found("initialFluid"))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "no restart fields in " << time_.timeName()/name()
-            << " and no entry 'initialFluid' to create the fluid from"
-            << exit(FatalIOError);
-    }
-    const dictionary& fluidDict = dict_.subDict("initialFluid");
-    initialFluidFractionPending_ =
-        fluidDict.lookupOrDefault<Switch>("fluidFractionFromGrains", false);
-
-    DynamicList<point> pts;
-    DynamicList<vector> Us;
-    DynamicList<scalar> rhos;
-
-    const scalar magG = mag(g_);
-    const vector gHat(magG > 0 ? g_/magG : vector::zero);
+    const scalar magG = mag(g);
+    const vector gHat(magG > 0 ? g/magG : vector::zero);
 
     // A lattice point nearer a wall than the lattice's own wall distance
     // dx/2 starts inside the repulsive force's range and is launched (from
@@ -59,7 +59,7 @@ void Foam::sphCloud::createInitialFluid()
     // the wall normal to the clearance (push, the default: no gap, no mass
     // lost) or left out (drop)
     const scalar clearance =
-        (1 - 1e-6)*fluidDict.lookupOrDefault<scalar>("wallClearance", 0.5*dx_);
+        (1 - 1e-6)*fluidDict.lookupOrDefault<scalar>("wallClearance", 0.5*dx);
     const word action
     (
         fluidDict.lookupOrDefault<word>("wallClearanceAction", "push")
@@ -80,9 +80,9 @@ void Foam::sphCloud::createInitialFluid()
             continue;
         }
         const dictionary& rDict = e.dict();
-        autoPtr<particleRegion> region(particleRegion::New(rDict, time_));
+        autoPtr<particleRegion> region(particleRegion::New(rDict, runTime));
 
-        const pointField lattice(region->lattice(dx_));
+        const pointField lattice(region->lattice(dx));
         const vector U0(rDict.lookupOrDefault<vector>("U", Zero));
         const bool hydrostatic =
             rDict.lookupOrDefault<Switch>("hydrostatic", false);
@@ -94,16 +94,16 @@ void Foam::sphCloud::createInitialFluid()
         {
             top = max(top, -(p & gHat));
         }
-        top += 0.5*dx_;
+        top += 0.5*dx;
 
         label nClose = 0;
-        const label nBefore = pts.size();
+        const label nBefore = positions_.size();
         for (point p : lattice)
         {
-            if (clearance > 0 && !walls_.empty())
+            if (clearance > 0 && !walls.empty())
             {
                 contacts.clear();
-                walls_.findContacts(p, clearance, contacts);
+                walls.findContacts(p, clearance, contacts);
                 if (contacts.size())
                 {
                     ++nClose;
@@ -120,7 +120,7 @@ void Foam::sphCloud::createInitialFluid()
                             p += (clearance*(1 + 1e-6) - c.distance)*c.normal;
                         }
                         contacts.clear();
-                        walls_.findContacts(p, clearance, contacts);
+                        walls.findContacts(p, clearance, contacts);
                     }
                     if (contacts.size())
                     {
@@ -128,21 +128,21 @@ void Foam::sphCloud::createInitialFluid()
                     }
                 }
             }
-            pts.append(p);
-            Us.append(U0);
+            positions_.append(p);
+            U_.append(U0);
             if (hydrostatic && magG > 0)
             {
                 const scalar depth = top + (p & gHat);
-                rhos.append(eos_.rho(eos_.rho0()*magG*depth, 1));
+                rho_.append(eos.rho(eos.rho0()*magG*depth, 1));
             }
             else
             {
-                rhos.append(eos_.rho0());
+                rho_.append(eos.rho0());
             }
         }
 
         Info<< "fluid: region " << region->name() << " (" << region->type()
-            << "): " << pts.size() - nBefore << " particles";
+            << "): " << positions_.size() - nBefore << " particles";
         if (nClose)
         {
             Info<< " (" << nClose << " lattice points nearer a wall than "
@@ -151,24 +151,6 @@ void Foam::sphCloud::createInitialFluid()
         Info<< endl;
     }
 
-    const label n = pts.size();
-    positions_.transfer(pts);
-    U_.transfer(Us);
-    rho_.transfer(rhos);
-
-    ids_.setSize(n);
-    forAll(ids_, i)
-    {
-        ids_[i] = i;
-    }
-    mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
-    eps_.setSize(n, 1);
-    fInt_.setSize(n, Zero);
-    p_.setSize(n);
-    forAll(p_, i)
-    {
-        p_[i] = eos_.p(rho_[i], eps_[i]);
-    }
 }
 
 
