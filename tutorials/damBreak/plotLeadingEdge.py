@@ -2,14 +2,15 @@
 """Surge front of the dam break against Martin & Moyce (1952).
 
 Reads postProcessing/leadingEdge/<startTime>/sphLeadingEdge.dat (time,
-front x from the back wall), the gate removal time t0 from
+front x from the back wall: the leadingEdge function object of
+system/leadingEdge, fileName sphLeadingEdge), the gate removal time t0 from
 constant/wallProperties and a, g from the case, and plots Z = x/a against
 T = (t - t0) sqrt(2 g/a) with the experiment:
 
     Martin, J.C. & Moyce, W.J. (1952). An experimental study of the
     collapse of liquid columns on a rigid horizontal plane.  Phil. Trans.
-    R. Soc. Lond. A 244, 312-324 (column height 2a, n^2 = 2), data
-    digitised as in ../../../shared/reference/martin-moyce-1952-n2.csv.
+    R. Soc. Lond. A 244, 312-324 (column height 2a, n^2 = 2), two
+    digitisations in martinMoyce1952.csv (beside this script).
 
 Prints the deviation (Z_sph - Z_exp)/Z_exp at T = 1, 2 and 2.5 against
 both digitisations.  Exit status 0; 2 if the data are missing.
@@ -39,7 +40,6 @@ def gateTime():
 def reference():
     here = os.path.dirname(os.path.abspath(__file__))
     candidates = [
-        os.path.join(here, "../../../shared/reference/martin-moyce-1952-n2.csv"),
         os.path.join(here, "martinMoyce1952.csv"),
     ]
     for c in candidates:

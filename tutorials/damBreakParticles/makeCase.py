@@ -138,7 +138,7 @@ gamma           1;              // as the paper (Gao & Herbst, Morris)
 maxVelocity     1.5;            // c = 15 m/s
 xsph            0.5;
 wallForce       { D %g; }       // 5 g H
-pressureGradient fluidDensity;  // consistent for eps < 1 (see sphCloud.H)
+pressureGradient fluidDensity;  // consistent for eps < 1 (fluidDensity.H)
 %s%s""" % (DX, 5*G*0.1, damping if settle else "", initial if settle else ""))
 
 
@@ -202,8 +202,9 @@ FRONTS = """\
     // Leading edges along x, from the back wall (x = 0)
     fluidFront
     {
-        type            particleFront;
+        type            leadingEdge;
         libs            (dempsphFunctionObjects);
+        fileName        particleFront;  // read by plotFronts.py
         cloud           fluid;
         direction       (1 0 0);
         origin          (0 0 0);
@@ -213,8 +214,9 @@ FRONTS = """\
     }
     grainsFront
     {
-        type            particleFront;
+        type            leadingEdge;
         libs            (dempsphFunctionObjects);
+        fileName        particleFront;  // read by plotFronts.py
         cloud           grains;
         direction       (1 0 0);
         origin          (0 0 0);

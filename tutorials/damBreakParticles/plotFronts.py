@@ -3,8 +3,10 @@
 starts to rise: fronts.png and fronts.dat (columns t, water, beads in m).
 
 The fronts are the 99.5 % quantiles of x (centre + half a spacing for the
-water, + the radius for the beads) written by the particleFront function
-objects; the maxima are drawn thin.
+water, + the radius for the beads) written by the leadingEdge function
+objects fluidFront and grainsFront of system/controlDict (fileName
+particleFront: postProcessing/<name>/<startTime>/particleFront.dat); the
+maxima are drawn thin.
 
 Also prints what the tutorial README quotes: the fronts every 0.025 s, when
 each reaches the end wall, the front speeds, the shares of beads and water

@@ -22,8 +22,8 @@
 #         below the rim, out to the shell) per lattice volume dx^3 of its
 #         volume, and their mean rho/(eps rho0), at each time folder (or
 #         the given ones): a pool whose particles pack beyond their
-#         density holds more water than its level shows (README.md,
-#         "Water that packs"); with scipy also the mean of
+#         density holds more water than its level shows
+#         (doc/drumSeparator/validation.md, "Water that packs"); with scipy also the mean of
 #         sum_b m_b W_ab/rho_a (per lattice sum of W) over the pool's
 #         particles with a full kernel: 1 where the density is what the
 #         spacing gives

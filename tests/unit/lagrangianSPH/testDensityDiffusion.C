@@ -37,7 +37,8 @@ Description
     E = sum_a m_a (|u_a|^2/2 + c^2 (rho_a - rho0)^2/(2 rho0^2)) decays as
     exp(-delta h c k^2 t).  The drum separator relies on this: without the
     diffusion, the collapse of its prefill leaves the pool ringing at
-    0.4 m/s rms (tutorials/drumSeparator/README.md).
+    0.4 m/s rms (doc/drumSeparator/validation.md, "The pool's acoustic
+    noise").
 
 \*---------------------------------------------------------------------------*/
 
@@ -296,7 +297,8 @@ TEST(densityDiffusion, deltaSphLeavesALinearFieldAlone)
     // vanishes): Molteni-Colagrossi's sum is a Laplacian only where the
     // kernel is whole; where it is cut it adds 2 grad rho . sum_b V_b
     // grad_a W_ab, a flux of density out of the bulk into the face layer
-    // (the drum's pool: README, "Known limitations").  delta-SPH
+    // (the drum's pool: doc/drumSeparator/validation.md, "Water that
+    // packs").  delta-SPH
     // subtracts the renormalised gradients and leaves the field alone.
     const linearCube mc
     (

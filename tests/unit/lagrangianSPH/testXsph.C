@@ -238,7 +238,8 @@ TEST(xsph, continuityWithTheDriftKeepsTheDensityWithThePositions)
     // with the velocity of the continuity.  With XSPH they drift with
     // u + xsph: the paper's continuity (with u) lets the two part, and a
     // particle pressed closer by its drift does not feel it (the drum's
-    // pool held 1.5 times its volume of water after 14 s: README).
+    // pool held 1.5 times its volume of water after 14 s:
+    // doc/drumSeparator/validation.md, "Water that packs").
     const label nSteps = 100;
     scalar change[2];
     for (label k = 0; k < 2; ++k)
