@@ -395,6 +395,10 @@ private:
                 void (sphCloud::*density)();
                 void (sphCloud::*force)();
                 void (sphCloud::*shepard)();
+                void (sphCloud::*densityRates)
+                (
+                    const label, const bool, const bool, const scalar
+                );
             };
             sweepFunctions sweeps_;
 
@@ -501,6 +505,19 @@ private:
         //  density diffusion's pair term (densityDiffusion::pairTerm)
         template<class Kernel, class Diffusion, bool Relaxation>
         void densitySweep(const Kernel& kernel);
+
+        //- The density rates and XSPH corrections from the summed
+        //  windows of nT threads (the transport velocity's correction,
+        //  the pressure form's continuity, the diffusion's and the
+        //  relaxation's terms), W(0) = w0
+        template<class Transport, class Form>
+        void densityRatesFromSums
+        (
+            const label nT,
+            const bool diffusion,
+            const bool relaxation,
+            const scalar w0
+        );
 
         //- densitySweep with or without the density relaxation
         template<class Kernel, class Diffusion>

@@ -218,7 +218,13 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
     const label n = size();
     const bool diffusion = diffusion_->delta() > 0;
     const bool renormalised = diffusion_->renormalised();
-    const pressureGradient& pg = *pressureGradient_;
+    const bool drift = transport_->continuityWithDrift();
+
+    // 1/eps and the pressure terms of the form's pair terms
+    pressureGradient_->pairFactors
+    (
+        eos_, rho_, eps_, forces, sInvEps_.data(), sP_.data(), parallel()
+    );
 
     #pragma omp parallel for schedule(static) if(parallel())
     for (label i = 0; i < n; ++i)
@@ -235,14 +241,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
 
         const scalar r = rho_[i];
         sInvRho_[i] = 1/r;
-        // 1/eps of the fluidDensity form's pair terms
-        sInvEps_[i] = pg.invEps(eps_[i]);
-        if (forces)
-        {
-            // Terms of sphPairTerms::pressure
-            sP_[i] = pg.pressureTerm(eos_.p(r, eps_[i]), r, eps_[i]);
-        }
-        else if (diffusion)
+        if (!forces && diffusion)
         {
             sRhoI_[i] = r/eps_[i];
             if (renormalised)
@@ -253,7 +252,7 @@ void Foam::sphCloud::pack(const scalar dtPredict, const bool forces)
                 sGz_[i] = gr.z();
             }
         }
-        if (!forces && transport_->continuityWithDrift())
+        if (!forces && drift)
         {
             // The drift of the first half step
             const vector& d = dxsph_[i];

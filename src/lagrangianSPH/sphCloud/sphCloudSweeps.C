@@ -25,7 +25,8 @@ License
 
 Description
     The table of the pair sweeps compiled for each kernel and density
-    diffusion.  The sweeps (sphCloudTemplates.C) are templates over the
+    diffusion, and of the density rates from the sweep's sums for each
+    transport velocity and pressure form.  The sweeps (sphCloudTemplates.C) are templates over the
     kernel's type and the diffusion's pairTerm, so that the compiler fuses
     and vectorises exactly the terms a run uses; a run selects its entry
     by the names of its kernel and diffusion.  A kernel or a diffusion
@@ -33,7 +34,8 @@ Description
     (sphKernel), correct but slower.
 
     To compile the sweeps for a new kernel or diffusion, add one line
-    makeSphSweeps(kernel, diffusion) per combination.
+    makeSphSweeps(kernel, diffusion) per combination; for a new transport
+    velocity or pressure form, makeSphDensityRates(transport, form).
 
 \*---------------------------------------------------------------------------*/
 
@@ -45,6 +47,11 @@ Description
 #include "noDensityDiffusion.H"
 #include "molteniColagrossi.H"
 #include "deltaSPH.H"
+#include "noTransportVelocity.H"
+#include "xsph.H"
+#include "boundedXsph.H"
+#include "fluidDensity.H"
+#include "superficialDensity.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -56,8 +63,16 @@ Description
         {                                                                     \
             &sphCloud::densitySweepOf<Kernel, Diffusion::pairTerm>,           \
             &sphCloud::forceSweepOf<Kernel, Diffusion::pairTerm>,             \
-            &sphCloud::shepardSweep<Kernel>                                   \
+            &sphCloud::shepardSweep<Kernel>,                                  \
+            nullptr                                                           \
         }                                                                     \
+    );
+
+#define makeSphDensityRates(Transport, Form)                                  \
+    rates.insert                                                              \
+    (                                                                         \
+        word(Transport::typeName) + ':' + Form::typeName,                     \
+        &sphCloud::densityRatesFromSums<Transport, Form>                      \
     );
 
 
@@ -94,7 +109,35 @@ Foam::sphCloud::sweepFunctions Foam::sphCloud::selectSweeps() const
             << diffusion << ": add makeSphSweeps lines for it to "
             << "sphCloudSweeps.C" << abort(FatalError);
     }
-    return *iter;
+    sweepFunctions sweeps(*iter);
+
+    typedef void (sphCloud::*ratesFunction)
+    (
+        const label, const bool, const bool, const scalar
+    );
+    HashTable<ratesFunction> rates;
+
+    using namespace transportVelocities;
+    using namespace pressureGradients;
+    makeSphDensityRates(noTransportVelocity, fluidDensity);
+    makeSphDensityRates(noTransportVelocity, superficialDensity);
+    makeSphDensityRates(xsph, fluidDensity);
+    makeSphDensityRates(xsph, superficialDensity);
+    makeSphDensityRates(boundedXsph, fluidDensity);
+    makeSphDensityRates(boundedXsph, superficialDensity);
+
+    const word key(transport_->type() + ':' + pressureGradient_->type());
+    auto rIter = rates.cfind(key);
+    if (!rIter.found())
+    {
+        FatalErrorInFunction
+            << "no density rates compiled for " << key
+            << ": add a makeSphDensityRates line for it to sphCloudSweeps.C"
+            << abort(FatalError);
+    }
+    sweeps.densityRates = *rIter;
+
+    return sweeps;
 }
 
 

@@ -76,7 +76,6 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     const scalar R = kernel.support() + cells_.maxDisplacement();
 
     const bool continuityWithDrift = transport_->continuityWithDrift();
-    const scalar ddCoeff = 2*diffusion_->delta()*h_*eos_.c();
     const scalar eta2 = eta2_;
 
     // A linear density field taken out of the diffused difference (the
@@ -299,10 +298,29 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
     // The kernel's own weight W(0) (the particle's part of sum m W)
     scalar w0 = 0, f0 = 0;
     kernel.evaluate(0, w0, f0);
-    const scalar invTau = Relaxation ? 1/relaxation_->timeScale() : 0;
+
+    (this->*sweeps_.densityRates)(nT, DensityDiffusion, Relaxation, w0);
+}
+
+
+template<class Transport, class Form>
+void Foam::sphCloud::densityRatesFromSums
+(
+    const label nT,
+    const bool diffusion,
+    const bool relaxation,
+    const scalar w0
+)
+{
+    // The models' functions called without virtual dispatch
+    const Transport& tv = refCast<const Transport>(*transport_);
+    const Form& pg = refCast<const Form>(*pressureGradient_);
+
+    const label n = size();
+    const scalar ddCoeff = 2*diffusion_->delta()*h_*eos_.c();
+    const label cRelax = diffusion ? 6 : 5;
+    const scalar invTau = relaxation ? 1/relaxation_->timeScale() : 0;
     const scalar dx3 = pow3(dx_);
-    const pressureGradient& pg = *pressureGradient_;
-    const transportVelocity& tv = *transport_;
 
     // Sum of the windows in thread order
     #pragma omp parallel for schedule(static) num_threads(nT) if(nT > 1)
@@ -311,7 +329,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
         // The transport velocity's correction from the XSPH sum and its
         // weight S_a
         dxsphNew_[i] =
-            tv.correction
+            tv.Transport::correction
             (
                 vector
                 (
@@ -324,7 +342,7 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
 
         // The form's rate from the continuity sum, with the drift of
         // this sweep's packed velocities
-        const scalar sumR = pg.continuityRate
+        const scalar sumR = pg.Form::continuityRate
         (
             windows_.sum(nT, 0, i),
             eps_[i],
@@ -333,11 +351,11 @@ void Foam::sphCloud::densitySweep(const Kernel& kernel)
             gradEps_.size() ? &gradEps_[i] : nullptr
         );
         drhodt_[i] =
-            DensityDiffusion
+            diffusion
           ? sumR + ddCoeff*eps_[i]*windows_.sum(nT, 5, i)
           : sumR;
 
-        if (Relaxation)
+        if (relaxation)
         {
             // Towards the summation density (summationDensityRelaxation)
             const scalar sw = windows_.sum(nT, cRelax, i) + mass_[i]*w0;

@@ -54,6 +54,8 @@ SourceFiles
 #include "vector.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
+#include "taitEquationOfState.H"
+#include "UList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,6 +68,41 @@ namespace Foam
 
 class pressureGradient
 {
+protected:
+
+    // Protected Member Functions
+
+        //- pairFactors for the form's type: its functions called without
+        //  virtual dispatch, so that the loop inlines them
+        template<class Form>
+        static void fillPairFactors
+        (
+            const Form& form,
+            const taitEquationOfState& eos,
+            const UList<scalar>& rhoBar,
+            const UList<scalar>& eps,
+            const bool pressure,
+            scalar* __restrict__ invEps,
+            scalar* __restrict__ P,
+            const bool parallel
+        )
+        {
+            const label n = rhoBar.size();
+            #pragma omp parallel for schedule(static) if(parallel)
+            for (label i = 0; i < n; ++i)
+            {
+                invEps[i] = form.Form::invEps(eps[i]);
+                if (pressure)
+                {
+                    P[i] = form.Form::pressureTerm
+                    (
+                        eos.p(rhoBar[i], eps[i]), rhoBar[i], eps[i]
+                    );
+                }
+            }
+        }
+
+
 public:
 
     //- Runtime type information
@@ -123,6 +160,18 @@ public:
             const scalar rhoBar,
             const vector& drdt,
             const vector* gradEps
+        ) const = 0;
+
+        //- The factors iE of all particles and, with pressure, their P
+        virtual void pairFactors
+        (
+            const taitEquationOfState& eos,
+            const UList<scalar>& rhoBar,
+            const UList<scalar>& eps,
+            const bool pressure,
+            scalar* __restrict__ invEps,
+            scalar* __restrict__ P,
+            const bool parallel
         ) const = 0;
 
         //- Does the fluid keep its own density rho = rhoBar/eps where the

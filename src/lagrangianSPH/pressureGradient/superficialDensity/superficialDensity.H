@@ -64,7 +64,7 @@ namespace pressureGradients
                      Class superficialDensity Declaration
 \*---------------------------------------------------------------------------*/
 
-class superficialDensity
+class superficialDensity final
 :
     public pressureGradient
 {
@@ -116,6 +116,24 @@ public:
         virtual bool holdsFluidDensity() const
         {
             return false;
+        }
+
+        //- The factors of all particles
+        virtual void pairFactors
+        (
+            const taitEquationOfState& eos,
+            const UList<scalar>& rhoBar,
+            const UList<scalar>& eps,
+            const bool pressure,
+            scalar* __restrict__ invEps,
+            scalar* __restrict__ P,
+            const bool parallel
+        ) const
+        {
+            fillPairFactors
+            (
+                *this, eos, rhoBar, eps, pressure, invEps, P, parallel
+            );
         }
 };
 
