@@ -75,6 +75,7 @@ int main(int argc, char *argv[])
 
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    #include "restoreTime.H"
     #include "createFields.H"
 
     // The walls the run starts from, for ParaView

@@ -6,7 +6,8 @@
      \\/     M anipulation  |
 \*---------------------------------------------------------------------------*/
 // Time step: the smallest stable step of the clouds, bounded by
-// controlDict's maxDeltaT; fixed (controlDict's deltaT) when
+// controlDict's maxDeltaT and adjusted to hit the write times of
+// writeControl adjustableRunTime; fixed (controlDict's deltaT) when
 // adjustTimeStep is off.  DEM sub-cycles inside the step.
 {
     const bool adjustTimeStep =
@@ -27,7 +28,32 @@
         const scalar maxDeltaT =
             runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
 
-        runTime.setDeltaT(min(maxDeltaTCloud, maxDeltaT));
+        scalar deltaT = min(maxDeltaTCloud, maxDeltaT);
+
+        // Write times hit exactly, as Time::adjustDeltaT does, but with the
+        // next write time from the current time alone, (k + 1) writeInterval:
+        // Time's own form counts from the start time, so a restarted run
+        // would take other steps (at round-off) than one that never stopped
+        const dictionary& cd = runTime.controlDict();
+        if (cd.get<word>("writeControl") == "adjustableRunTime")
+        {
+            const scalar interval = cd.get<scalar>("writeInterval");
+            const scalar t = runTime.value();
+            const scalar k = std::floor(t/interval + 1e-6);
+            const scalar toNextWrite = max(scalar(0), (k + 1)*interval - t);
+            const scalar nSteps =
+                max(scalar(1), std::round(toNextWrite/deltaT));
+            if (nSteps < labelMax)
+            {
+                const scalar adjusted = toNextWrite/nSteps;
+                deltaT =
+                    adjusted >= deltaT
+                  ? min(adjusted, 2*deltaT)
+                  : max(adjusted, 0.2*deltaT);
+            }
+        }
+
+        runTime.setDeltaT(deltaT, false);
     }
     else if (runTime.deltaTValue() > maxDeltaTCloud*(1 + SMALL))
     {

@@ -411,6 +411,16 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
 
     if (restart)
     {
+        // The wall contacts' time-step bound of the state read, as the run
+        // that wrote it had it for its next step (the forces themselves are
+        // restart fields)
+        scalar nQueries = 0, nSearches = 0;
+        wallModel_->addForces
+        (
+            positions_, sux_.data(), suy_.data(), suz_.data(), parallel(),
+            nQueries, nSearches
+        );
+
         Info<< "fluid: " << size() << " particles read from "
             << time_.timeName()/name() << endl;
     }
