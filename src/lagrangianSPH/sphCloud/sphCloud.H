@@ -733,6 +733,12 @@ public:
             //  first call after the particles moved)
             const cellLinkedList& cellList() const;
 
+            //- Threads of the pair loops (1 below minParallelSize)
+            label nThreads() const
+            {
+                return pairThreads();
+            }
+
             //- Mean number of neighbours within the support (O(N) pass)
             scalar meanNeighbours() const;
 

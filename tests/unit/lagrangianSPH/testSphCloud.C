@@ -259,6 +259,8 @@ TEST(sphCloud, threadCountIndependent)
             sphTest::makeWalls(*runTime, tankWalls)
         );
         sphCloud fluid(*runTime, *walls);
+        // The threaded loops, not one thread twice
+        ASSERT_EQ(fluid.nThreads(), label(t + 1));
         for (label s = 0; s < 60; ++s)
         {
             sphTest::step(*runTime, *walls, fluid);
