@@ -20,6 +20,11 @@ if
 {
     Info<< "Creating SPH fluid" << endl;
     fluidPtr.reset(new sphCloud(runTime, walls));
+
+    // A non-physical state stops the run with the state at the start of
+    // the step restored: the whole case is written at that time, so that a
+    // restart from latestTime continues from it
+    fluidPtr->onNonPhysicalState([&runTime]{ writeLastGoodState(runTime); });
 }
 
 // Grains: DEM spheres, when constant/demProperties exists

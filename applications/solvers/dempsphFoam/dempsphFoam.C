@@ -56,6 +56,7 @@ Description
 #include "demCloud.H"
 #include "demSphCoupling.H"
 #include "runProgress.H"
+#include "writeLastGoodState.H"
 
 using namespace Foam;
 

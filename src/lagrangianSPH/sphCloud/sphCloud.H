@@ -171,6 +171,7 @@ SourceFiles
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
 #include "PtrList.H"
+#include <functional>
 #include "clockTime.H"
 #include "cpuTime.H"
 
@@ -408,6 +409,11 @@ private:
             //- Particles removed for leaving the domain
             label nRemoved_;
 
+            //- Called when a non-physical state stops the run, after the
+            //  state at the start of the step was restored (the solver
+            //  writes the case: writeLastGoodState)
+            std::function<void()> onNonPhysicalState_;
+
             //- Time split (output is timed in the const write)
             mutable timings timings_;
 
@@ -560,10 +566,9 @@ private:
         //  stop
         void failStep(const label bad, const scalar dt);
 
-        //- Write the whole case (every registered object: both clouds,
-        //  uniform/time) at the start of the current step, t - deltaT, so
-        //  that a restart from latestTime continues from a complete state
-        void writeLastGoodState() const;
+        //- Call onNonPhysicalState_ (the state at the start of the step,
+        //  lastGood, is restored) and say where the state went
+        string lastGoodStateWritten(const word& lastGood) const;
 
         //- Append the feed chunks due in this step (before the kick)
         void injectFeed();
@@ -754,6 +759,14 @@ public:
 
             //- Recompute the rates at the current state (after editing it)
             void updateRates();
+
+            //- Set what is done when a non-physical state stops the run,
+            //  after the state at the start of the step was restored and
+            //  before the fatal error (the solver writes the case)
+            void onNonPhysicalState(const std::function<void()>& f)
+            {
+                onNonPhysicalState_ = f;
+            }
 
             //- Is the initial fluid waiting for the grains' fluid fraction
             //  (initialFluid fluidFractionFromGrains, a new run)?

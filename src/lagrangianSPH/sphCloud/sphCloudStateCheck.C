@@ -107,8 +107,13 @@ void Foam::sphCloud::checkStart() const
 
     if (bad != labelMax)
     {
-        const word lastGood(time_.timeName(time_.value() - time_.deltaTValue()));
-        writeLastGoodState();
+        const string written
+        (
+            lastGoodStateWritten
+            (
+                time_.timeName(time_.value() - time_.deltaTValue())
+            )
+        );
 
         FatalErrorInFunction
             << "fluid particle id " << ids_[bad] << " has a non-physical"
@@ -117,24 +122,23 @@ void Foam::sphCloud::checkStart() const
             << ", rho/(eps rho0) " << rho_[bad]/(eps_[bad]*rho0) << ", eps "
             << eps_[bad] << ", fInt " << fInt_[bad] << nl
             << "    (allowed densityRange " << rhoRatioMin_ << ' '
-            << rhoRatioMax_ << "); that state, time " << lastGood
-            << ", is written to " << time_.path()/lastGood
-            << exit(FatalError);
+            << rhoRatioMax_ << "); that state, time "
+            << time_.timeName(time_.value() - time_.deltaTValue())
+            << written.c_str() << exit(FatalError);
     }
 }
 
 
-void Foam::sphCloud::writeLastGoodState() const
+Foam::string Foam::sphCloud::lastGoodStateWritten(const word& lastGood) const
 {
-    // The whole case at the start of the step, not only the fluid: the
-    // grains advance after the fluid, so they too are still there, and a
-    // restart from latestTime must find both clouds and uniform/time
-    Time& runTime = const_cast<Time&>(time_);
-    const scalar t = runTime.value();
-    const label index = runTime.timeIndex();
-    runTime.setTime(t - runTime.deltaTValue(), index - 1);
-    runTime.writeNow();
-    runTime.setTime(t, index);
+    // The solver's handler writes the whole case at the start of the step
+    // (the grains advance after the fluid, so they too are still there)
+    if (onNonPhysicalState_)
+    {
+        onNonPhysicalState_();
+        return ", is written to " + time_.path()/lastGood;
+    }
+    return ", is not written (no handler: see onNonPhysicalState)";
 }
 
 
@@ -158,7 +162,7 @@ void Foam::sphCloud::failStep(const label bad, const scalar dt)
     }
 
     const word lastGood(time_.timeName(time_.value() - dt));
-    writeLastGoodState();
+    const string written(lastGoodStateWritten(lastGood));
 
     FatalErrorInFunction
         << "fluid particle id " << ids_[bad] << " has a non-physical state"
@@ -168,7 +172,7 @@ void Foam::sphCloud::failStep(const label bad, const scalar dt)
         << " (allowed densityRange " << rhoRatioMin_ << ' '
         << rhoRatioMax_ << ")" << nl
         << "    the state of the last good step, time " << lastGood
-        << ", is written to " << time_.path()/lastGood << nl
+        << written.c_str() << nl
         << "    reduce the time step (timeStep coefficients, maxDeltaT)"
         << " or check the walls and the initial fluid"
         << exit(FatalError);

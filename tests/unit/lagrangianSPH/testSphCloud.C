@@ -32,6 +32,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
+#include "writeLastGoodState.H"
 #include <gtest/gtest.h>
 
 #include "sphTestCase.H"
@@ -425,6 +426,8 @@ TEST(sphCloud, nonPhysicalDensityStopsWithIdAndTime)
     autoPtr<Time> runTime(sphTest::makeTime(dir));
     autoPtr<wallList> walls(sphTest::makeWalls(*runTime, ""));
     sphCloud fluid(*runTime, *walls);
+    // as the solver does
+    fluid.onNonPhysicalState([&runTime]{ writeLastGoodState(*runTime); });
 
     sphTest::step(*runTime, *walls, fluid);
     const label victim = 37;
