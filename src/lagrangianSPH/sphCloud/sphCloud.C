@@ -138,26 +138,6 @@ void Foam::sphCloud::readParameters()
     }
     cells_.reset(cellFactor*(kernel_->support() + skin), skin);
 
-    // Density range
-    {
-        const Pair<scalar> range
-        (
-            dict.lookupOrDefault<Pair<scalar>>
-            (
-                "densityRange",
-                Pair<scalar>(0.5, 2)
-            )
-        );
-        rhoRatioMin_ = range.first();
-        rhoRatioMax_ = range.second();
-        if (!(rhoRatioMin_ > 0) || !(rhoRatioMax_ > rhoRatioMin_))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'densityRange' needs 0 < min < max, got " << range
-                << exit(FatalIOError);
-        }
-    }
-
     // Density re-initialisation (Colagrossi & Landrini 2003): off unless
     // asked for
     {
@@ -326,8 +306,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
     eos_(dict_),
     wallModel_(),
     timeStep_(dict_),
-    rhoRatioMin_(0.5),
-    rhoRatioMax_(2),
+    stateCheck_(dict_),
     reinitInterval_(0),
     relaxation_(),
     dampingEnd_(-GREAT),

@@ -64,6 +64,7 @@ Description
       - sphWallModel: the repulsive STL walls, their time-step bound and
         drifts through a wall;
       - sphTimeStepControl: CFL, force, viscous and wall bounds;
+      - sphStateCheck: the state that stops a run going bad;
       - sortedCellList and pairWindows (particleTools): storage in cell
         order, stencils of index ranges, deterministic thread windows.
     The two pair sweeps of a step are compiled for the run's kernel and
@@ -114,7 +115,7 @@ Usage
         timeStep         | sphTimeStepControl, sphWallModel | no  |
         neighbourSearch  | { skin 0.2; cellFactor 1; wallSkin 2; wallCacheSkin 0.5; } (in h) | no |
         domain           | { min ..; max ..; } removal box  | no  | walls' box + 10 %
-        densityRange     | allowed rho/(eps rho0)           | no  | (0.5 2)
+        densityRange     | sphStateCheck: rho/(eps rho0)    | no  | (0.5 2)
         damping          | { endTime ..; timeScale ..; } settling | no |
         minParallelSize  | smaller clouds run on one thread | no  | 8192
         profiling        | time split at write times        | no  | false
@@ -167,6 +168,7 @@ SourceFiles
 #include "transportVelocity.H"
 #include "summationDensityRelaxation.H"
 #include "sphTimeStepControl.H"
+#include "sphStateCheck.H"
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
@@ -271,9 +273,8 @@ private:
             //- Time-step criteria
             sphTimeStepControl timeStep_;
 
-            //- Allowed range of rho/(eps rho0)
-            scalar rhoRatioMin_;
-            scalar rhoRatioMax_;
+            //- The state check (densityRange)
+            sphStateCheck stateCheck_;
 
             //- Shepard density re-initialisation every reinitInterval_
             //  steps (0: never)

@@ -33,79 +33,24 @@ License
 
 Foam::label Foam::sphCloud::findBadParticle(const scalar dtHalf) const
 {
-    const label n = size();
-    const scalar rho0 = eos_.rho0();
-
-    // A particle whose own state went bad is named before the neighbours
-    // it contaminated through the pair sums
-    label badState = labelMax;
-    label badNew = labelMax;
-
-    #pragma omp parallel for schedule(static) if(parallel()) \
-        reduction(min:badState) reduction(min:badNew)
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar ratio = rho_[i]/(eps_[i]*rho0);
-        if
-        (
-            !std::isfinite(ratio)
-         || !std::isfinite(magSqr(U_[i]) + magSqr(positions_[i]))
-        )
-        {
-            badState = min(badState, i);
-        }
-
-        if
-        (
-            !std::isfinite
-            (
-                magSqr(U_[i] + dtHalf*newAcceleration(i))
-              + magSqr(dxsphNew_[i])
-            )
-         || ratio < rhoRatioMin_
-         || ratio > rhoRatioMax_
-        )
-        {
-            badNew = min(badNew, i);
-        }
-    }
-
-    if (badState != labelMax)
-    {
-        return badState;
-    }
-    return badNew == labelMax ? -1 : badNew;
+    return stateCheck_.firstBadAfterStep
+    (
+        positions_, U_, rho_, eps_, sux_.cdata(), suy_.cdata(), suz_.cdata(),
+        dxsphNew_, dtHalf, eos_.rho0(), parallel()
+    );
 }
 
 
 void Foam::sphCloud::checkStart() const
 {
     // The state handed to evolve(): the coupling's eps and fInt included
-    const label n = size();
     const scalar rho0 = eos_.rho0();
-    label bad = labelMax;
+    const label bad = stateCheck_.firstBadAtStart
+    (
+        positions_, U_, rho_, eps_, fInt_, rho0, parallel()
+    );
 
-    #pragma omp parallel for schedule(static) if(parallel()) reduction(min:bad)
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar ratio = rho_[i]/(eps_[i]*rho0);
-        if
-        (
-            !std::isfinite
-            (
-                ratio + magSqr(U_[i]) + magSqr(positions_[i])
-              + magSqr(fInt_[i])
-            )
-         || !(eps_[i] > 0 && eps_[i] <= 1)
-         || ratio < rhoRatioMin_
-         || ratio > rhoRatioMax_
-        )
-        {
-            bad = min(bad, i);
-        }
-    }
-
-    if (bad != labelMax)
+    if (bad >= 0)
     {
         const string written
         (
@@ -121,8 +66,8 @@ void Foam::sphCloud::checkStart() const
             << ": position " << positions_[bad] << ", U " << U_[bad]
             << ", rho/(eps rho0) " << rho_[bad]/(eps_[bad]*rho0) << ", eps "
             << eps_[bad] << ", fInt " << fInt_[bad] << nl
-            << "    (allowed densityRange " << rhoRatioMin_ << ' '
-            << rhoRatioMax_ << "); that state, time "
+            << "    (allowed densityRange " << stateCheck_.min() << ' '
+            << stateCheck_.max() << "); that state, time "
             << time_.timeName(time_.value() - time_.deltaTValue())
             << written.c_str() << exit(FatalError);
     }
@@ -169,8 +114,8 @@ void Foam::sphCloud::failStep(const label bad, const scalar dt)
         << " at time " << time_.timeName() << ": position " << xNew
         << ", U " << UNew << ", rho/(eps rho0) "
         << rhoNew/(eps_[bad]*eos_.rho0())
-        << " (allowed densityRange " << rhoRatioMin_ << ' '
-        << rhoRatioMax_ << ")" << nl
+        << " (allowed densityRange " << stateCheck_.min() << ' '
+        << stateCheck_.max() << ")" << nl
         << "    the state of the last good step, time " << lastGood
         << written.c_str() << nl
         << "    reduce the time step (timeStep coefficients, maxDeltaT)"
