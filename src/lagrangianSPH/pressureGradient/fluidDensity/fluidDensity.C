@@ -44,7 +44,7 @@ namespace pressureGradients
 
 Foam::pressureGradients::fluidDensity::fluidDensity(const dictionary&)
 :
-    pressureGradient()
+    pressureGradientForm<fluidDensity>()
 {}
 
 

@@ -73,7 +73,7 @@ namespace pressureGradients
 
 class fluidDensity final
 :
-    public pressureGradient
+    public pressureGradientForm<fluidDensity>
 {
 public:
 
@@ -126,24 +126,6 @@ public:
         virtual bool holdsFluidDensity() const
         {
             return true;
-        }
-
-        //- The factors of all particles
-        virtual void pairFactors
-        (
-            const taitEquationOfState& eos,
-            const UList<scalar>& rhoBar,
-            const UList<scalar>& eps,
-            const bool pressure,
-            scalar* __restrict__ invEps,
-            scalar* __restrict__ P,
-            const bool parallel
-        ) const
-        {
-            fillPairFactors
-            (
-                *this, eos, rhoBar, eps, pressure, invEps, P, parallel
-            );
         }
 };
 

@@ -68,41 +68,6 @@ namespace Foam
 
 class pressureGradient
 {
-protected:
-
-    // Protected Member Functions
-
-        //- pairFactors for the form's type: its functions called without
-        //  virtual dispatch, so that the loop inlines them
-        template<class Form>
-        static void fillPairFactors
-        (
-            const Form& form,
-            const taitEquationOfState& eos,
-            const UList<scalar>& rhoBar,
-            const UList<scalar>& eps,
-            const bool pressure,
-            scalar* __restrict__ invEps,
-            scalar* __restrict__ P,
-            const bool parallel
-        )
-        {
-            const label n = rhoBar.size();
-            #pragma omp parallel for schedule(static) if(parallel)
-            for (label i = 0; i < n; ++i)
-            {
-                invEps[i] = form.Form::invEps(eps[i]);
-                if (pressure)
-                {
-                    P[i] = form.Form::pressureTerm
-                    (
-                        eos.p(rhoBar[i], eps[i]), rhoBar[i], eps[i]
-                    );
-                }
-            }
-        }
-
-
 public:
 
     //- Runtime type information
@@ -178,6 +143,52 @@ public:
         //  grains change eps (eps drifts with the particle between the
         //  coupling's updates, rhoBar is scaled with eps at them)?
         virtual bool holdsFluidDensity() const = 0;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                    Class pressureGradientForm Declaration
+\*---------------------------------------------------------------------------*/
+
+//- A form's pairFactors from its per-particle functions, called without
+//  virtual dispatch (Form derives from pressureGradientForm<Form>)
+template<class Form>
+class pressureGradientForm
+:
+    public pressureGradient
+{
+public:
+
+    // Member Functions
+
+        //- The factors of all particles
+        virtual void pairFactors
+        (
+            const taitEquationOfState& eos,
+            const UList<scalar>& rhoBar,
+            const UList<scalar>& eps,
+            const bool pressure,
+            scalar* __restrict__ invEps,
+            scalar* __restrict__ P,
+            const bool parallel
+        ) const
+        {
+            const Form& form = static_cast<const Form&>(*this);
+            const label n = rhoBar.size();
+
+            #pragma omp parallel for schedule(static) if(parallel)
+            for (label i = 0; i < n; ++i)
+            {
+                invEps[i] = form.Form::invEps(eps[i]);
+                if (pressure)
+                {
+                    P[i] = form.Form::pressureTerm
+                    (
+                        eos.p(rhoBar[i], eps[i]), rhoBar[i], eps[i]
+                    );
+                }
+            }
+        }
 };
 
 

@@ -44,7 +44,7 @@ namespace pressureGradients
 
 Foam::pressureGradients::superficialDensity::superficialDensity(const dictionary&)
 :
-    pressureGradient()
+    pressureGradientForm<superficialDensity>()
 {}
 
 

@@ -66,7 +66,7 @@ namespace pressureGradients
 
 class superficialDensity final
 :
-    public pressureGradient
+    public pressureGradientForm<superficialDensity>
 {
 public:
 
@@ -116,24 +116,6 @@ public:
         virtual bool holdsFluidDensity() const
         {
             return false;
-        }
-
-        //- The factors of all particles
-        virtual void pairFactors
-        (
-            const taitEquationOfState& eos,
-            const UList<scalar>& rhoBar,
-            const UList<scalar>& eps,
-            const bool pressure,
-            scalar* __restrict__ invEps,
-            scalar* __restrict__ P,
-            const bool parallel
-        ) const
-        {
-            fillPairFactors
-            (
-                *this, eos, rhoBar, eps, pressure, invEps, P, parallel
-            );
         }
 };
 
