@@ -5,6 +5,11 @@
     \\  /    A nd           |
      \\/     M anipulation  |
 \*---------------------------------------------------------------------------*/
+// Restart only from a complete time folder: one that a run left half
+// written (killed during a write) is refused before any cloud reads it
+writeMarker marker(runTime);
+marker.check();
+
 // Walls (constant/wallProperties; none if absent), shared by fluid and grains
 wallList walls(runTime);
 

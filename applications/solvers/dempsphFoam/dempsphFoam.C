@@ -45,7 +45,9 @@ Description
     (acoustic/viscous/force criteria of SPH; DEM sub-cycles inside it),
     walls move to the new time, the coupling exchanges forces, the fluid
     and the grains advance, and results are written at write times
-    (restart fields in the time folders, VTK for ParaView in VTK/).
+    (restart fields in the time folders, VTK for ParaView in VTK/).  Each
+    time folder is completed by a marker, uniform/writeComplete, written
+    last: a restart refuses a folder that a killed run left half written.
 
 \*---------------------------------------------------------------------------*/
 
@@ -56,6 +58,7 @@ Description
 #include "demCloud.H"
 #include "demSphCoupling.H"
 #include "runProgress.H"
+#include "writeMarker.H"
 
 using namespace Foam;
 
@@ -97,6 +100,8 @@ int main(int argc, char *argv[])
         progress.step();
         if (runTime.writeTime())
         {
+            // Last in the time folder: the marker that it is complete
+            marker.write();
             walls.writeVTK();
             #include "reportProgress.H"
         }
