@@ -126,7 +126,7 @@ void Foam::contactHistory::remap
 }
 
 
-void Foam::contactHistory::read(const Time& runTime)
+void Foam::contactHistory::read(const Time& runTime, const bool mandatory)
 {
     // Wall springs: all three files or none
     labelList ww(wallSlotWall_);
@@ -134,10 +134,12 @@ void Foam::contactHistory::read(const Time& runTime)
     vectorField wx(wallSlotXi_);
     if
     (
-        readGrainsField<labelIOList>(runTime, "wallContactWall", ww.size(), ww)
+        readGrainsField<labelIOList>
+        (runTime, "wallContactWall", ww.size(), ww, mandatory)
      && readGrainsField<vectorIOField>
-        (runTime, "wallContactNormal", wn.size(), wn)
-     && readGrainsField<vectorIOField>(runTime, "wallContactXi", wx.size(), wx)
+        (runTime, "wallContactNormal", wn.size(), wn, mandatory)
+     && readGrainsField<vectorIOField>
+        (runTime, "wallContactXi", wx.size(), wx, mandatory)
     )
     {
         wallSlotWall_ = ww;
@@ -150,14 +152,25 @@ void Foam::contactHistory::read(const Time& runTime)
     IOobject ownIO(grainsFile(runTime, "contactOwner"));
     if (!ownIO.typeHeaderOk<labelIOList>(true))
     {
+        if (mandatory)
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__, ownIO.objectPath()
+            )   << "contact springs " << ownIO.objectPath() << " missing"
+                << " or unreadable" << exit(FatalIOError);
+        }
         return;
     }
     labelList owner;
     owner = labelIOList(ownIO);
     labelList partner(owner.size());
     vectorField xi(owner.size());
-    readGrainsField<labelIOList>(runTime, "contactPartner", owner.size(), partner);
-    readGrainsField<vectorIOField>(runTime, "contactXi", owner.size(), xi);
+    readGrainsField<labelIOList>
+    (
+        runTime, "contactPartner", owner.size(), partner, true
+    );
+    readGrainsField<vectorIOField>(runTime, "contactXi", owner.size(), xi, true);
 
     // Order by (owner, partner)
     labelList order(identity(owner.size()));

@@ -176,8 +176,9 @@ public:
         // Restart
 
             //- Read the springs of the grains folder of the start time, if
-            //  present (after the grains were appended)
-            void read(const Time& runTime);
+            //  present (after the grains were appended); mandatory: they
+            //  must be (a folder written by a run)
+            void read(const Time& runTime, const bool mandatory = false);
 
             //- Write the springs to <time>/grains
             bool write

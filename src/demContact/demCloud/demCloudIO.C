@@ -34,6 +34,7 @@ Description
 #include "scalarIOField.H"
 #include "labelIOList.H"
 #include "grainsIO.H"
+#include "writeMarker.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -41,27 +42,36 @@ void Foam::demCloud::readState()
 {
     IOobject posIO(grainsFile(time_, "positions"));
 
+    // A folder written by a run has every file: none is defaulted; a
+    // hand-made initial state needs positions and d only
+    const bool written = writeMarker::found(time_);
+    const fileName dir(time_.timePath()/"grains");
+
+    if (!posIO.typeHeaderOk<vectorIOField>(true) && isDir(dir))
+    {
+        FatalIOError
+        (
+            FUNCTION_NAME, __FILE__, __LINE__, posIO.objectPath()
+        )   << "restart field " << posIO.objectPath() << " of the grains is"
+            << " missing or unreadable next to the other files of " << dir
+            << exit(FatalIOError);
+    }
+
     if (posIO.typeHeaderOk<vectorIOField>(true))
     {
         const vectorIOField pos(posIO);
         const label n = pos.size();
 
         scalarField d(n, 0);
-        if (!readGrainsField<scalarIOField>(time_, "d", n, d))
-        {
-            FatalErrorInFunction
-                << "grain diameters " << time_.timeName()/"grains"/"d"
-                << " missing next to " << posIO.objectPath() << nl
-                << exit(FatalError);
-        }
+        readGrainsField<scalarIOField>(time_, "d", n, d, true);
         vectorField U(n, Zero);
         vectorField omega(n, Zero);
         labelList species(n, Zero);
         labelList id(identity(n));
-        readGrainsField<vectorIOField>(time_, "U", n, U);
-        readGrainsField<vectorIOField>(time_, "omega", n, omega);
-        readGrainsField<labelIOList>(time_, "species", n, species);
-        readGrainsField<labelIOList>(time_, "id", n, id);
+        readGrainsField<vectorIOField>(time_, "U", n, U, written);
+        readGrainsField<vectorIOField>(time_, "omega", n, omega, written);
+        readGrainsField<labelIOList>(time_, "species", n, species, written);
+        readGrainsField<labelIOList>(time_, "id", n, id, written);
 
         scalarField rho(n, 0);
         forAll(species, i)
@@ -75,18 +85,18 @@ void Foam::demCloud::readState()
             }
             rho[i] = materials_[species[i]].rho();
         }
-        readGrainsField<scalarIOField>(time_, "rho", n, rho);
+        readGrainsField<scalarIOField>(time_, "rho", n, rho, written);
 
         forAll(pos, i)
         {
             append(id[i], pos[i], U[i], omega[i], d[i], rho[i], species[i]);
         }
 
-        readGrainsField<vectorIOField>(time_, "F", n, F_);
-        readGrainsField<vectorIOField>(time_, "torque", n, T_);
+        readGrainsField<vectorIOField>(time_, "F", n, F_, written);
+        readGrainsField<vectorIOField>(time_, "torque", n, T_, written);
 
         // Tangential springs
-        history_.read(time_);
+        history_.read(time_, written);
 
         Info<< "Read " << n << " grains from "
             << time_.timeName()/"grains" << endl;
@@ -94,6 +104,15 @@ void Foam::demCloud::readState()
 
     // Cloud state: ids, injectors (the mass books are the ledger's)
     IOobject stateIO(grainsFile(time_, "cloudProperties"));
+    if (written && isDir(dir) && !stateIO.typeHeaderOk<IOdictionary>(true))
+    {
+        FatalIOError
+        (
+            FUNCTION_NAME, __FILE__, __LINE__, stateIO.objectPath()
+        )   << "cloud state " << stateIO.objectPath() << " (next id, the"
+            << " injectors' state) is missing or unreadable"
+            << exit(FatalIOError);
+    }
     if (stateIO.typeHeaderOk<IOdictionary>(true))
     {
         const IOdictionary state(stateIO);

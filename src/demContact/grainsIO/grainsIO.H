@@ -30,7 +30,9 @@ Description
     The restart files of the grains, <time>/grains/<name> of the start
     time: grainsFile() their IOobject (MUST_READ, unregistered),
     readGrainsField() reads one of n entries into a list if it is present
-    (FatalError on a size mismatch).
+    (FatalError on a size mismatch); a mandatory one (a restart from a
+    folder written by a run, where nothing may be defaulted) must be there
+    (FatalIOError naming the file).
 
 SourceFiles
     grainsIO.H
@@ -63,19 +65,29 @@ inline IOobject grainsFile(const Time& runTime, const word& name)
 }
 
 
-//- Read the restart file 'name' of n entries into f, if present
+//- Read the restart file 'name' of n entries into f, if present; a
+//  mandatory file must be present
 template<class IOType, class ListType>
 bool readGrainsField
 (
     const Time& runTime,
     const word& name,
     const label n,
-    ListType& f
+    ListType& f,
+    const bool mandatory = false
 )
 {
     IOobject io(grainsFile(runTime, name));
     if (!io.template typeHeaderOk<IOType>(true))
     {
+        if (mandatory)
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__, io.objectPath()
+            )   << "restart field " << io.objectPath() << " of the grains"
+                << " is missing or unreadable" << exit(FatalIOError);
+        }
         return false;
     }
     IOType field(io);

@@ -30,6 +30,7 @@ License
 #include "IOField.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "writeMarker.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -64,9 +65,11 @@ bool readField
     {
         if (mandatory)
         {
-            FatalErrorInFunction
-                << "restart field " << io.objectPath() << " is missing"
-                << exit(FatalError);
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__, io.objectPath()
+            )   << "restart field " << io.objectPath() << " is missing or"
+                << " unreadable" << exit(FatalIOError);
         }
         return false;
     }
@@ -124,6 +127,12 @@ void writeField
 
 bool Foam::sphCloud::readRestart()
 {
+    const fileName dir(time_.timePath()/name());
+
+    // A folder written by a run has every field; a hand-made initial
+    // state needs positions, U and rho only
+    const bool written = writeMarker::found(time_);
+
     IOobject posIO
     (
         "positions",
@@ -136,6 +145,18 @@ bool Foam::sphCloud::readRestart()
     );
     if (!posIO.typeHeaderOk<IOField<vector>>(true))
     {
+        // A fluid folder without positions (restart fields partly there,
+        // or emptied): never build a new fluid in its place
+        if (isDir(dir))
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__, posIO.objectPath()
+            )   << "restart field " << posIO.objectPath() << " is missing"
+                << " or unreadable next to the fluid's other fields in "
+                << dir << ": the fluid is not built afresh from"
+                << " 'initialFluid' at a restart" << exit(FatalIOError);
+        }
         return false;
     }
 
@@ -152,19 +173,22 @@ bool Foam::sphCloud::readRestart()
             << ", rho " << rho_.size() << exit(FatalError);
     }
 
-    if (!readField(time_, name(), "id", ids_, false))
+    if (!readField(time_, name(), "id", ids_, written))
     {
+        Info<< "fluid: no " << time_.timeName()/name()/"id"
+            << " in the initial state, particles numbered 0.." << n - 1
+            << endl;
         ids_.setSize(n);
         forAll(ids_, i)
         {
             ids_[i] = i;
         }
     }
-    if (!readField(time_, name(), "mass", mass_, false))
+    if (!readField(time_, name(), "mass", mass_, written))
     {
         mass_.setSize(n, eos_.rho0()*dx_*dx_*dx_);
     }
-    if (!readField(time_, name(), "eps", eps_, false))
+    if (!readField(time_, name(), "eps", eps_, written))
     {
         eps_.setSize(n, 1);
     }
@@ -175,14 +199,34 @@ bool Foam::sphCloud::readRestart()
         p_[i] = eos_.p(rho_[i], eps_[i]);
     }
 
-    // The rates of the last step make the restart exact; without them
-    // (a hand-made initial state) they are evaluated afresh
+    // The rates of the last step make the restart exact: a folder written
+    // by a run must have them all; a hand-made initial state has none
+    // (they are evaluated afresh)
     resizeWork();
-    const bool rates =
-        readField(time_, name(), "dUdt", dUdt_, false)
-     && readField(time_, name(), "drhodt", drhodt_, false)
-     && readField(time_, name(), "dxsph", dxsph_, false)
-     && (!diffusion_->renormalised() || readField(time_, name(), "gradRho", gradRho_, false));
+    wordList rateNames({"dUdt", "drhodt", "dxsph"});
+    if (diffusion_->renormalised())
+    {
+        rateNames.append("gradRho");
+    }
+    label nRates = 0;
+    for (const word& f : rateNames)
+    {
+        if (isFile(dir/f))
+        {
+            ++nRates;
+        }
+    }
+    const bool rates = written || nRates > 0;
+    if (rates)
+    {
+        readField(time_, name(), "dUdt", dUdt_, true);
+        readField(time_, name(), "drhodt", drhodt_, true);
+        readField(time_, name(), "dxsph", dxsph_, true);
+        if (diffusion_->renormalised())
+        {
+            readField(time_, name(), "gradRho", gradRho_, true);
+        }
+    }
 
     if
     (
@@ -200,6 +244,8 @@ bool Foam::sphCloud::readRestart()
 
     if (!rates)
     {
+        Info<< "fluid: initial state " << dir << " without the rates "
+            << rateNames << ", evaluated afresh" << endl;
         resizeWork();
         rebuild(false);
         updateRates();

@@ -30,6 +30,7 @@ License
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "writeMarker.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -115,6 +116,20 @@ bool Foam::particleMassLedger::readBooks()
     // match the particles
     if (!io.typeHeaderOk<IOdictionary>(true, false))
     {
+        // A folder written by a run has the books of every cloud in it
+        if
+        (
+            writeMarker::found(time_)
+         && isDir(time_.timePath()/cloudName_)
+        )
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__, io.objectPath()
+            )   << "mass books " << io.objectPath() << " of cloud "
+                << cloudName_ << " are missing or unreadable"
+                << exit(FatalIOError);
+        }
         return false;
     }
 
