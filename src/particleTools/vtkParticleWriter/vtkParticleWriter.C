@@ -28,6 +28,7 @@ License
 #include "vtkParticleWriter.H"
 #include "foamVtkOutput.H"
 #include "OSspecific.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -154,14 +155,29 @@ void Foam::vtkParticleWriter::close()
     os_.close();
 
     // First write of this run: reload the series of an earlier run and
-    // drop what a restart overwrites
+    // drop what a restart overwrites (entries at or after this write, of
+    // a run that went on, or was killed, after the restart time) and
+    // entries whose file is gone
     const scalar t = time_.value();
     if (series_.empty())
     {
         series_.load(seriesName(), true, t);
     }
     series_.append(t, file_.name());
-    series_.write(seriesName());
+
+    // Under a temporary name, then renamed: a run killed here leaves the
+    // series of the previous write intact
+    const fileName tmp(seriesName() + ".tmp");
+    {
+        OFstream os(tmp);
+        series_.print(os);
+    }
+    if (!mv(tmp, seriesName()))
+    {
+        FatalErrorInFunction
+            << "cannot rename " << tmp << " to " << seriesName()
+            << exit(FatalError);
+    }
 }
 
 

@@ -33,9 +33,13 @@ Description
     VTK/<name>.vtp.series (JSON) listing every file with its time.
 
     Data are inline base64 (binary) through OpenFOAM's vtk::formatter, the
-    sequence of src/functionObjects/lagrangian/vtkCloud.  On a restart the
-    series is reloaded and entries at or after the first new write are
-    dropped, so the series stays consistent with the restarted run.
+    sequence of src/functionObjects/lagrangian/vtkCloud.  The file index
+    is the time index, which a restart continues (uniform/time).  On a
+    restart the series is reloaded and the entries at or after the first
+    new write (of a run that went on later, killed or not) are dropped,
+    so the series stays consistent with the restarted run; it is
+    rewritten under a temporary name and renamed, so a kill never leaves
+    it half written.
 
 Usage
     \verbatim
