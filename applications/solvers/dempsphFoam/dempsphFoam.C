@@ -59,6 +59,9 @@ Description
 #include "demSphCoupling.H"
 #include "runProgress.H"
 #include "writeMarker.H"
+#include "IFstream.H"
+#include <cfenv>
+#include <cmath>
 
 using namespace Foam;
 
@@ -77,11 +80,15 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCaseLists.H"
+    #include "checkInput.H"
     #include "createTime.H"
     #include "createFields.H"
 
     // The walls the run starts from, for ParaView
     walls.writeVTK();
+
+    // Set-up done: overflow traps again (checkInput.H)
+    feenableexcept(fpeTraps & FE_OVERFLOW);
 
     Info<< "\nStarting time loop\n" << endl;
 

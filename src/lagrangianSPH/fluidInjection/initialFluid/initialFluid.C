@@ -141,6 +141,16 @@ Foam::initialFluid::initialFluid
             }
         }
 
+        if (positions_.size() == nBefore)
+        {
+            FatalIOErrorInFunction(rDict)
+                << "region '" << e.keyword() << "' (" << region->type()
+                << ") of 'initialFluid' holds no particle at spacing dx "
+                << dx << " (" << lattice.size() << " lattice points in it, "
+                << nClose << " nearer a wall than " << clearance << "):"
+                << " enlarge it or refine dx" << exit(FatalIOError);
+        }
+
         Info<< "fluid: region " << region->name() << " (" << region->type()
             << "): " << positions_.size() - nBefore << " particles";
         if (nClose)
