@@ -5,6 +5,11 @@
     \\  /    A nd           |
      \\/     M anipulation  |
 \*---------------------------------------------------------------------------*/
+// Restart only from a complete time folder: one that a run left half
+// written (killed during a write) is refused before any cloud reads it
+writeMarker marker(runTime);
+marker.check();
+
 // Walls (constant/wallProperties; none if absent), shared by fluid and grains
 wallList walls(runTime);
 
@@ -24,7 +29,10 @@ if
     // A non-physical state stops the run with the state at the start of
     // the step restored: the whole case is written at that time, so that a
     // restart from latestTime continues from it
-    fluidPtr->onNonPhysicalState([&runTime]{ writeLastGoodState(runTime); });
+    fluidPtr->onNonPhysicalState
+    (
+        [&runTime, &marker]{ writeLastGoodState(runTime, &marker); }
+    );
 }
 
 // Grains: DEM spheres, when constant/demProperties exists

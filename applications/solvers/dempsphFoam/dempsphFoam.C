@@ -45,7 +45,9 @@ Description
     (acoustic/viscous/force criteria of SPH; DEM sub-cycles inside it),
     walls move to the new time, the coupling exchanges forces, the fluid
     and the grains advance, and results are written at write times
-    (restart fields in the time folders, VTK for ParaView in VTK/).
+    (restart fields in the time folders, VTK for ParaView in VTK/).  Each
+    time folder is completed by a marker, uniform/writeComplete, written
+    last: a restart refuses a folder that a killed run left half written.
 
 \*---------------------------------------------------------------------------*/
 
@@ -57,6 +59,10 @@ Description
 #include "demSphCoupling.H"
 #include "runProgress.H"
 #include "writeLastGoodState.H"
+#include "writeMarker.H"
+#include "IFstream.H"
+#include <cfenv>
+#include <cmath>
 
 using namespace Foam;
 
@@ -75,12 +81,16 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCaseLists.H"
+    #include "checkInput.H"
     #include "createTime.H"
     #include "restoreTime.H"
     #include "createFields.H"
 
     // The walls the run starts from, for ParaView
     walls.writeVTK();
+
+    // Set-up done: overflow traps again (checkInput.H)
+    feenableexcept(fpeTraps & FE_OVERFLOW);
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -99,6 +109,8 @@ int main(int argc, char *argv[])
         progress.step();
         if (runTime.writeTime())
         {
+            // Last in the time folder: the marker that it is complete
+            marker.write();
             walls.writeVTK();
             #include "reportProgress.H"
         }

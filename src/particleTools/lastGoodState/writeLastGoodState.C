@@ -29,12 +29,16 @@ License
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::writeLastGoodState(Time& runTime)
+void Foam::writeLastGoodState(Time& runTime, const writeMarker* marker)
 {
     const scalar t = runTime.value();
     const label index = runTime.timeIndex();
     runTime.setTime(t - runTime.deltaTValue(), index - 1);
     runTime.writeNow();
+    if (marker)
+    {
+        marker->write();
+    }
     runTime.setTime(t, index);
 }
 

@@ -32,7 +32,8 @@ Description
     current step, t - deltaT, and sets the time back to t.  A solver calls
     it when a cloud stops the run on a non-physical state after restoring
     the state at the start of the step, so that a restart from latestTime
-    continues from a complete state.
+    continues from a complete state.  With a writeMarker the folder is
+    marked complete, as the solver marks its write times.
 
 SourceFiles
     writeLastGoodState.C
@@ -43,14 +44,16 @@ SourceFiles
 #define writeLastGoodState_H
 
 #include "Time.H"
+#include "writeMarker.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
-//- Write the case at t - deltaT, the start of the current step
-void writeLastGoodState(Time& runTime);
+//- Write the case at t - deltaT, the start of the current step, and then
+//  the marker that the folder is complete (if given)
+void writeLastGoodState(Time& runTime, const writeMarker* marker = nullptr);
 
 } // End namespace Foam
 
