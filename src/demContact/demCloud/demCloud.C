@@ -26,9 +26,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "cloudGravity.H"
 #include "gatherList.H"
 #include "checkKeywords.H"
-#include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
 #include "clockTime.H"
 #include "cpuTime.H"
@@ -104,28 +104,7 @@ void Foam::demCloud::readModels()
 
 void Foam::demCloud::readGravity()
 {
-    // constant/g, as OpenFOAM's solvers (zero if absent)
-    g_ = Zero;
-    if (time_.foundObject<uniformDimensionedVectorField>("g"))
-    {
-        g_ = time_.lookupObject<uniformDimensionedVectorField>("g").value();
-    }
-    else
-    {
-        IOobject gIO
-        (
-            "g",
-            time_.constant(),
-            time_,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
-        {
-            g_ = uniformDimensionedVectorField(gIO).value();
-        }
-    }
+    g_ = cloudGravity(time_, "grains");
 }
 
 

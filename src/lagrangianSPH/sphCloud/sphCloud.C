@@ -32,7 +32,7 @@ License
 #include "cubicSpline.H"
 #include "wendlandC2.H"
 #include "initialFluid.H"
-#include "uniformDimensionedFields.H"
+#include "cloudGravity.H"
 #include "IFstream.H"
 
 #ifdef _OPENMP
@@ -199,33 +199,7 @@ void Foam::sphCloud::readParameters()
             << minParallelSize_ << exit(FatalIOError);
     }
 
-    // Gravity: constant/g, as OpenFOAM solvers read it
-    const word gName("g");
-    if (time_.foundObject<uniformDimensionedVectorField>(gName))
-    {
-        g_ = time_.lookupObject<uniformDimensionedVectorField>(gName).value();
-    }
-    else
-    {
-        IOobject gIO
-        (
-            gName,
-            time_.constant(),
-            time_,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
-        {
-            g_ = uniformDimensionedVectorField(gIO).value();
-        }
-        else
-        {
-            Info<< "fluid: no " << time_.constant()/gName
-                << ", gravity is zero" << endl;
-        }
-    }
+    g_ = cloudGravity(time_, "fluid");
 }
 
 
