@@ -107,6 +107,7 @@ int main(int argc, char *argv[])
         runTime.write();
 
         progress.step();
+        bool briefProgress = false;
         if (runTime.writeTime())
         {
             // Last in the time folder: the marker that it is complete
@@ -114,8 +115,14 @@ int main(int argc, char *argv[])
             walls.writeVTK();
             #include "reportProgress.H"
         }
+        else if (progress.due())
+        {
+            briefProgress = true;
+            #include "reportProgress.H"
+        }
     }
 
+    const bool briefProgress = false;
     #include "reportProgress.H"
     runTime.printExecutionTime(Info);
 

@@ -5,8 +5,8 @@
     \\  /    A nd           |
      \\/     M anipulation  |
 \*---------------------------------------------------------------------------*/
-// Progress block: simulated time, time step, particles per cloud, wall
-// time and the estimated time left
+// Progress block (or, with briefProgress, one line): simulated time,
+// time step, particles per cloud, wall time and the estimated time left
 {
     label i = 0;
     if (fluidPtr.valid())
@@ -17,7 +17,7 @@
     {
         cloudSizes[i++].second() = grainsPtr->size();
     }
-    progress.report(Info, cloudSizes);
+    progress.report(Info, cloudSizes, briefProgress);
 }
 
 // ************************************************************************* //

@@ -35,8 +35,21 @@ Foam::runProgress::runProgress(const Time& runTime)
     time_(runTime),
     startTime_(runTime.value()),
     clock_(),
-    nSteps_(0)
-{}
+    nSteps_(0),
+    interval_
+    (
+        runTime.controlDict().lookupOrDefault<scalar>("progressInterval", 20)
+    ),
+    lastReport_(0)
+{
+    if (!(interval_ >= 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "entry 'progressInterval' must be >= 0 (wall seconds between"
+            << " the one-line progress reports, 0: none), got " << interval_
+            << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -44,6 +57,12 @@ Foam::runProgress::runProgress(const Time& runTime)
 Foam::scalar Foam::runProgress::elapsed() const
 {
     return clock_.elapsedTime();
+}
+
+
+bool Foam::runProgress::due() const
+{
+    return interval_ > 0 && elapsed() - lastReport_ >= interval_;
 }
 
 
@@ -74,9 +93,26 @@ Foam::string Foam::runProgress::hms(const scalar seconds)
 void Foam::runProgress::report
 (
     Ostream& os,
-    const UList<Tuple2<word, label>>& counts
+    const UList<Tuple2<word, label>>& counts,
+    const bool brief
 ) const
 {
+    lastReport_ = elapsed();
+
+    if (brief)
+    {
+        os  << "Progress: Time = " << time_.timeName()
+            << "  deltaT = " << time_.deltaTValue()
+            << "  steps = " << nSteps_;
+        for (const Tuple2<word, label>& c : counts)
+        {
+            os  << "  " << c.first() << " = " << c.second();
+        }
+        os  << "  wall = " << hms(lastReport_).c_str()
+            << "  left = " << hms(remaining()).c_str() << endl;
+        return;
+    }
+
     os  << "Time = " << time_.timeName()
         << "  deltaT = " << time_.deltaTValue()
         << "  steps = " << nSteps_;

@@ -30,7 +30,16 @@ Description
     Progress report of a long run, the way users of OpenFOAM solvers
     expect it: simulated time, time step, particles per cloud, wall time
     and an estimate of the wall time left to endTime, from the rate of
-    the run since it (re)started.
+    the run since it (re)started.  Between the full reports of the write
+    times, a one-line report every progressInterval seconds of wall time,
+    so that a long run is never silent for long.
+
+Usage
+    In system/controlDict:
+    \verbatim
+    progressInterval    20;     // optional: wall seconds between the
+                                // one-line reports (0: none)
+    \endverbatim
 
 SourceFiles
     runProgress.C
@@ -70,6 +79,12 @@ class runProgress
         //- Steps since (re)start
         label nSteps_;
 
+        //- Wall seconds between the one-line reports (0: none)
+        scalar interval_;
+
+        //- Wall clock of the last report
+        mutable scalar lastReport_;
+
 
 public:
 
@@ -87,17 +102,22 @@ public:
             ++nSteps_;
         }
 
+        //- Is a one-line report due (progressInterval since the last)?
+        bool due() const;
+
         //- Wall seconds since (re)start
         scalar elapsed() const;
 
         //- Estimated wall seconds left to endTime
         scalar remaining() const;
 
-        //- Print one progress block, counts as (cloud name, particles)
+        //- Print one progress block, counts as (cloud name, particles);
+        //  brief: one line
         void report
         (
             Ostream& os,
-            const UList<Tuple2<word, label>>& counts
+            const UList<Tuple2<word, label>>& counts,
+            const bool brief = false
         ) const;
 
         //- Format seconds as h:mm:ss

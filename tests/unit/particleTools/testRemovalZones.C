@@ -39,16 +39,19 @@ Description
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
+#include "runProgress.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
 #include "OFstream.H"
 #include "IFstream.H"
 #include "IStringStream.H"
+#include "OStringStream.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 
 #include <string>
+#include <algorithm>
 
 using namespace Foam;
 
@@ -64,7 +67,7 @@ struct tmpCase
     fileName root;
     fileName dir;
 
-    tmpCase()
+    explicit tmpCase(const std::string& controls = "")
     {
         char tmpl[] = "/tmp/dempsphZonesXXXXXX";
         root = ::mkdtemp(tmpl);
@@ -78,7 +81,7 @@ struct tmpCase
             << " stopAt endTime; endTime 10; deltaT 0.1;"
             << " writeControl timeStep; writeInterval 1; purgeWrite 0;"
             << " writeFormat ascii; writePrecision 6; timeFormat general;"
-            << " timePrecision 6;\n";
+            << " timePrecision 6; " << controls.c_str() << "\n";
     }
 
     ~tmpCase()
@@ -769,6 +772,43 @@ TEST(latticeFeed, badInputIsReported)
 
     FatalIOError.dontThrowExceptions();
     FatalError.dontThrowExceptions();
+}
+
+
+TEST(runProgress, oneLineReportsAtTheirWallClockInterval)
+{
+    tmpCase c("progressInterval 0.2;");
+    autoPtr<Time> runTime(makeTime(c.dir));
+    runProgress progress(*runTime);
+    const List<Tuple2<word, label>> counts(1, Tuple2<word, label>("fluid", 42));
+
+    EXPECT_FALSE(progress.due());
+    const scalar t0 = progress.elapsed();
+    while (progress.elapsed() - t0 < 0.25)
+    {}
+    ASSERT_TRUE(progress.due());
+
+    OStringStream os;
+    progress.step();
+    progress.report(os, counts, true);
+    const std::string line(os.str());
+    EXPECT_NE(line.find("Progress: Time = "), std::string::npos) << line;
+    EXPECT_NE(line.find("fluid = 42"), std::string::npos) << line;
+    EXPECT_NE(line.find("left = "), std::string::npos) << line;
+    // One line, and not due again right after it
+    EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << line;
+    EXPECT_FALSE(progress.due());
+
+    // 0: no one-line reports; a negative interval is refused
+    tmpCase off("progressInterval 0;");
+    autoPtr<Time> offTime(makeTime(off.dir));
+    EXPECT_FALSE(runProgress(*offTime).due());
+
+    tmpCase bad("progressInterval -1;");
+    autoPtr<Time> badTime(makeTime(bad.dir));
+    FatalIOError.throwExceptions();
+    EXPECT_THROW(runProgress p(*badTime), Foam::IOerror);
+    FatalIOError.dontThrowExceptions();
 }
 
 
