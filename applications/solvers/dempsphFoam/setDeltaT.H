@@ -8,7 +8,10 @@
 // Time step: the smallest stable step of the clouds, bounded by
 // controlDict's maxDeltaT and adjusted to hit the write times of
 // writeControl adjustableRunTime; fixed (controlDict's deltaT) when
-// adjustTimeStep is off.  DEM sub-cycles inside the step.
+// adjustTimeStep is off.  DEM sub-cycles inside the step.  Function
+// objects do not adjust the step (their adjustable run times count from
+// the start time too): they run at their times where these are write
+// times, as in the tutorials, else at the first step past them.
 {
     const bool adjustTimeStep =
         runTime.controlDict().lookupOrDefault<Switch>("adjustTimeStep", true);
@@ -35,7 +38,11 @@
         // Time's own form counts from the start time, so a restarted run
         // would take other steps (at round-off) than one that never stopped
         const dictionary& cd = runTime.controlDict();
-        if (cd.get<word>("writeControl") == "adjustableRunTime")
+        if
+        (
+            cd.lookupOrDefault<word>("writeControl", "timeStep")
+         == "adjustableRunTime"
+        )
         {
             const scalar interval = cd.get<scalar>("writeInterval");
             const scalar t = runTime.value();
