@@ -79,6 +79,16 @@ void Foam::sphCloud::readParameters()
             << "entry 'dx' must be > 0, got " << dx_ << exit(FatalIOError);
     }
 
+    // A resolution that would need more particles than the machine holds
+    // is refused by initialFluid before the lattice is allocated
+    maxParticles_ = dict.lookupOrDefault<scalar>("maxParticles", 5e7);
+    if (!(maxParticles_ >= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'maxParticles' must be >= 1, got " << maxParticles_
+            << exit(FatalIOError);
+    }
+
     const scalar hdx = dict.get<scalar>("hdx");
     if (!(hdx > 0))
     {
@@ -240,7 +250,8 @@ void Foam::sphCloud::createInitialFluid()
     }
     initialFluid fluid
     (
-        dict_.subDict("initialFluid"), time_, walls_, eos_, dx_, g_
+        dict_.subDict("initialFluid"), time_, walls_, eos_, dx_, g_,
+        maxParticles_
     );
     initialFluidFractionPending_ = fluid.fluidFractionFromGrains();
 
@@ -295,6 +306,7 @@ Foam::sphCloud::sphCloud(const Time& runTime, const wallList& walls)
         )
     ),
     dx_(0),
+    maxParticles_(5e7),
     h_(0),
     nu_(0),
     transport_(),

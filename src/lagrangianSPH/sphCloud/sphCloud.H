@@ -98,6 +98,7 @@ Usage
         Property         | Description                      | Required | Default
         kernel           | cubicSpline, wendlandC2          | yes |
         dx               | lattice spacing of the fluid     | yes |
+        maxParticles     | most initial fluid particles (about 700 B each) | no | 5e7
         hdx              | h/dx                             | yes |
         rho0             | reference density                | yes |
         nu               | kinematic viscosity              | yes |
@@ -238,6 +239,10 @@ private:
 
             //- Initial lattice spacing
             scalar dx_;
+
+            //- Most particles the initial fluid may hold (entry
+            //  maxParticles): a finer dx is refused before any allocation
+            scalar maxParticles_;
 
             //- Smoothing length
             scalar h_;

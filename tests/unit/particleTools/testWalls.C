@@ -36,6 +36,7 @@ Description
 
 #include "wallList.H"
 #include "Time.H"
+#include "particleRegion.H"
 #include "OSspecific.H"
 #include "OFstream.H"
 #include "IFstream.H"
@@ -826,6 +827,135 @@ TEST(walls, badEntriesAreReported)
         EXPECT_ANY_THROW(wallList walls(runTime()));
     }
 
+    FatalIOError.dontThrowExceptions();
+    FatalError.dontThrowExceptions();
+}
+
+
+//- Write an ASCII STL of the given triangles
+void writeTrianglesSTL
+(
+    const fileName& file,
+    const List<FixedList<point, 3>>& tris
+)
+{
+    OFstream os(file);
+    os  << "solid t\n";
+    for (const auto& t : tris)
+    {
+        os  << "  facet normal 0 0 1\n    outer loop\n";
+        for (const point& v : t)
+        {
+            os  << "      vertex " << v.x() << ' ' << v.y() << ' ' << v.z()
+                << '\n';
+        }
+        os  << "    endloop\n  endfacet\n";
+    }
+    os  << "endsolid t\n";
+}
+
+
+//- The message of the FatalIOError constructing walls (empty if none)
+std::string wallError(const fileName& dir)
+{
+    autoPtr<Time> runTime(makeTime(dir));
+    FatalIOError.throwExceptions();
+    FatalError.throwExceptions();
+    std::string msg;
+    try
+    {
+        wallList walls(runTime());
+    }
+    catch (const Foam::IOerror& err)
+    {
+        msg = std::string(err.message()) + " FILE "
+            + std::string(err.ioFileName());
+    }
+    FatalIOError.dontThrowExceptions();
+    FatalError.dontThrowExceptions();
+    return msg;
+}
+
+
+TEST(walls, degenerateFacetsAreRefused)
+{
+    typedef FixedList<point, 3> tri;
+    const tri good({point(0, 0, 0), point(1, 0, 0), point(0, 1, 0)});
+
+    // Collinear vertices (facet 1)
+    {
+        const fileName dir(makeCase("walls { w { file \"bad.stl\"; } }"));
+        writeTrianglesSTL
+        (
+            dir/"constant"/"triSurface"/"bad.stl",
+            {good, tri({point(0, 0, 0), point(0.5, 0, 0), point(1, 0, 0)})}
+        );
+        const std::string msg(wallError(dir));
+        EXPECT_NE(msg.find("bad.stl"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("facet 1 "), std::string::npos) << msg;
+        EXPECT_NE(msg.find("collinear"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("wall 'w'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("wallProperties"), std::string::npos) << msg;
+    }
+    // Two vertices the same point (facet 0), two such facets
+    {
+        const fileName dir(makeCase("walls { w { file \"bad.stl\"; } }"));
+        const tri zero({point(0, 0, 0), point(0, 0, 0), point(1, 0, 0)});
+        writeTrianglesSTL
+        (
+            dir/"constant"/"triSurface"/"bad.stl", {zero, good, zero}
+        );
+        const std::string msg(wallError(dir));
+        EXPECT_NE(msg.find("facet 0 "), std::string::npos) << msg;
+        EXPECT_NE(msg.find("zero area"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("2 degenerate"), std::string::npos) << msg;
+    }
+    // A thin but proper triangle and an open wall are accepted
+    {
+        const fileName dir(makeCase("walls { w { file \"ok.stl\"; } }"));
+        writeTrianglesSTL
+        (
+            dir/"constant"/"triSurface"/"ok.stl",
+            {good, tri({point(0, 0, 0), point(1, 1e-6, 0), point(1, 0, 0)})}
+        );
+        EXPECT_EQ(wallError(dir), "");
+    }
+}
+
+
+TEST(regions, openSurfaceIsRefused)
+{
+    const fileName dir(makeCase());
+    writeTrianglesSTL
+    (
+        dir/"constant"/"triSurface"/"open.stl",
+        {FixedList<point, 3>({point(0, 0, 0), point(1, 0, 0), point(0, 1, 0)})}
+    );
+    autoPtr<Time> runTime(makeTime(dir));
+    dictionary dict;
+    dict.add("type", "triSurface");
+    dict.add("file", "open.stl");
+
+    FatalIOError.throwExceptions();
+    FatalError.throwExceptions();
+    std::string msg;
+    try
+    {
+        autoPtr<particleRegion> r(particleRegion::New(dict, runTime()));
+    }
+    catch (const Foam::IOerror& err)
+    {
+        msg = err.message();
+    }
+    EXPECT_NE(msg.find("open.stl"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("3 open edge"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("not closed"), std::string::npos) << msg;
+
+    // The closed cube is accepted, and its lattice estimated exactly
+    dict.set("file", "cube.stl");
+    autoPtr<particleRegion> cube(particleRegion::New(dict, runTime()));
+    EXPECT_NEAR(cube->latticeEstimate(0.1), 1000, 1e-6);
+    EXPECT_EQ(cube->lattice(0.1).size(), 1000);
     FatalIOError.dontThrowExceptions();
     FatalError.dontThrowExceptions();
 }

@@ -28,6 +28,7 @@ License
 #include "initialFluid.H"
 #include "particleRegion.H"
 #include "Switch.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -38,7 +39,8 @@ Foam::initialFluid::initialFluid
     const wallList& walls,
     const taitEquationOfState& eos,
     const scalar dx,
-    const vector& g
+    const vector& g,
+    const scalar maxParticles
 )
 :
     positions_(),
@@ -73,14 +75,46 @@ Foam::initialFluid::initialFluid
     const bool push = (action == "push");
     DynamicList<wallContact> contacts;
 
+    // The regions first, each with the particles it would hold: a
+    // resolution that needs too many is refused before any lattice is
+    // allocated (about 700 B a particle in the cloud)
+    PtrList<particleRegion> regions;
+    scalar nEstimate = 0;
     for (const entry& e : fluidDict)
     {
         if (!e.isDict())
         {
             continue;
         }
+        regions.append(particleRegion::New(e.dict(), runTime));
+        const scalar n = regions.last().latticeEstimate(dx);
+        nEstimate += n;
+        if (nEstimate > maxParticles)
+        {
+            const dictionary& cloudDict = fluidDict.parent();
+            FatalIOErrorInFunction(cloudDict)
+                << "entry 'dx' " << dx << ": region '" << e.keyword()
+                << "' (" << regions.last().type() << ") of 'initialFluid'"
+                << " would hold about " << n << " particles, "
+                << nEstimate << " with the regions before it: more than"
+                << " the limit maxParticles " << maxParticles
+                << " (about " << 700e-9*nEstimate << " GB at 700 B a"
+                << " particle)" << nl
+                << "    Coarsen 'dx' or, on a machine with the memory,"
+                << " raise 'maxParticles' in " << cloudDict.name()
+                << exit(FatalIOError);
+        }
+    }
+
+    label regioni = 0;
+    for (const entry& e : fluidDict)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        const particleRegion* region = &regions[regioni++];
         const dictionary& rDict = e.dict();
-        autoPtr<particleRegion> region(particleRegion::New(rDict, runTime));
 
         const pointField lattice(region->lattice(dx));
         const vector U0(rDict.lookupOrDefault<vector>("U", Zero));

@@ -40,6 +40,12 @@ Description
     the wall normals to the clearance (push: no gap, no mass lost) or left
     out (drop).
 
+    Before any lattice is allocated, each region's particles are estimated
+    (particleRegion::latticeEstimate: volume/dx^3, at most the cells of its
+    bounding box); more than maxParticles (the cloud's entry, default 5e7:
+    about 35 GB at 700 B a particle) in all is a FatalIOError naming the
+    file, 'dx', the region, the estimate and the limit.
+
 Usage
     In constant/sphProperties:
     \verbatim
@@ -109,7 +115,8 @@ public:
             const wallList& walls,
             const taitEquationOfState& eos,
             const scalar dx,
-            const vector& g
+            const vector& g,
+            const scalar maxParticles = 5e7
         );
 
 

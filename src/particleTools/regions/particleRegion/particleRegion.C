@@ -65,6 +65,22 @@ Foam::boolList Foam::particleRegion::inside(const pointField& points) const
 }
 
 
+Foam::scalar Foam::particleRegion::latticeEstimate(const scalar dx) const
+{
+    if (!(dx > 0))
+    {
+        return 0;
+    }
+    const vector span(bounds().span());
+    scalar nBox = 1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        nBox *= max(scalar(0), std::floor(span[d]/dx + 1e-9));
+    }
+    return min(nBox, volume()/pow3(dx));
+}
+
+
 Foam::pointField Foam::particleRegion::lattice(const scalar dx) const
 {
     if (!(dx > 0))

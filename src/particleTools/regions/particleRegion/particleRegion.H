@@ -149,6 +149,11 @@ public:
         //- Volume enclosed
         virtual scalar volume() const = 0;
 
+        //- Estimated number of lattice points at spacing dx, without
+        //  building the lattice: volume()/dx^3, at most the lattice cells
+        //  of bounds()
+        scalar latticeEstimate(const scalar dx) const;
+
         //- Centres of a simple cubic lattice of spacing dx inside the
         //  volume, ordered x fastest, then y, then z
         pointField lattice(const scalar dx) const;

@@ -28,6 +28,7 @@ License
 
 #include "triSurfaceRegion.H"
 #include "addToRunTimeSelectionTable.H"
+#include "surfaceChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -78,26 +79,19 @@ Foam::particleRegions::triSurfaceRegion::triSurfaceRegion
     surf_(file_, dict.lookupOrDefault<scalar>("scale", 1)),
     search_(surf_)
 {
-    // calcInside is meaningless for an open surface: every edge of a
-    // closed one is shared by exactly two triangles
-    const labelListList& edgeFaces = surf_.edgeFaces();
-    forAll(edgeFaces, edgei)
-    {
-        if (edgeFaces[edgei].size() != 2)
-        {
-            FatalIOErrorInFunction(dict)
-                << "surface " << file_ << " is not closed (edge " << edgei
-                << " has " << edgeFaces[edgei].size()
-                << " triangles): a region needs a closed volume"
-                << exit(FatalIOError);
-        }
-    }
     if (surf_.empty())
     {
         FatalIOErrorInFunction(dict)
-            << "surface " << file_ << " has no triangles"
-            << exit(FatalIOError);
+            << "region '" << name_ << "': surface file " << file_
+            << " (keyword 'file') has no triangles" << exit(FatalIOError);
     }
+
+    // calcInside is meaningless for an open surface or one with facets
+    // without a normal: every edge of a closed one is shared by exactly
+    // two triangles
+    const string what("region '" + name_ + "'");
+    surfaceChecks::checkFacets(surf_, file_, dict, what);
+    surfaceChecks::checkClosed(surf_, file_, dict, what);
 }
 
 

@@ -30,7 +30,10 @@ Class
 Description
     The volume enclosed by a closed triangulated surface (STL, OBJ, ... any
     format triSurface reads), found with triSurfaceSearch::calcInside.
-    A relative file name is looked up in constant/triSurface/.
+    A relative file name is looked up in constant/triSurface/.  A surface
+    with a degenerate facet, an open edge (used by one facet) or a
+    non-manifold edge is refused with a FatalIOError giving the file, the
+    region and the counts (surfaceChecks).
 
 Usage
     \verbatim

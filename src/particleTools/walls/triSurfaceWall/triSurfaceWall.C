@@ -27,6 +27,7 @@ License
 
 #include "triSurfaceWall.H"
 #include "triangleClosestPoint.H"
+#include "surfaceChecks.H"
 #include "Time.H"
 #include "OSspecific.H"
 #include "transformField.H"
@@ -100,6 +101,9 @@ void Foam::triSurfaceWall::readSurface(const dictionary& dict)
             << " (keyword 'file') has no triangles" << nl
             << exit(FatalIOError);
     }
+
+    // A facet without a normal: refused (surfaceChecks.H says why)
+    surfaceChecks::checkFacets(surf_, file_, dict, "wall '" + name_ + "'");
 }
 
 

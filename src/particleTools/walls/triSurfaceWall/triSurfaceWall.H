@@ -29,6 +29,10 @@ Class
 Description
     One rigid wall made of an STL triangle surface, optionally moving with
     an OpenFOAM solidBodyMotionFunction, optionally removed at a given time.
+    A wall may be open (a floor, a chute), but a degenerate facet (zero
+    area or collinear vertices: no normal) is refused with a FatalIOError
+    naming the file, the facet index and the reason (surfaceChecks.H says
+    why it is not dropped).
 
     The surface and its search grid stay in the body frame (the position
     at t = 0) and are never rebuilt: a query point is mapped into the body
