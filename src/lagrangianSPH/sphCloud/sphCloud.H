@@ -133,6 +133,7 @@ Usage
 SourceFiles
     sphCloud.C
     sphCloudI.H
+    sphCloudTimings.H
     sphCloudEvolve.C
     sphCloudStateCheck.C
     sphCloudIO.C
@@ -170,6 +171,7 @@ SourceFiles
 #include "summationDensityRelaxation.H"
 #include "sphTimeStepControl.H"
 #include "sphStateCheck.H"
+#include "sphCloudTimings.H"
 #include "particleRemovalZones.H"
 #include "particleMassLedger.H"
 #include "latticeFeed.H"
@@ -198,27 +200,7 @@ class sphCloud
 public:
 
     //- Wall-clock time split of evolve(), seconds
-    struct timings
-    {
-        scalar search = 0;          //- binning, reordering, packing
-        scalar forces = 0;          //- pair loops
-        scalar walls = 0;           //- wall forces
-        scalar integration = 0;     //- kicks, drift, checks
-        scalar output = 0;          //- restart fields and VTK
-        label nSteps = 0;           //- steps advanced
-        scalar particleSteps = 0;   //- sum over steps of the particle count
-        label nRebuilds = 0;        //- neighbour-search rebuilds
-        label nRegrids = 0;         //- of which binned twice (removals)
-        scalar cpu = 0;             //- process CPU seconds of evolve()
-        scalar cpuForces = 0;       //- process CPU seconds of pair loops
-        scalar wallQueries = 0;     //- particles' wall-contact queries
-        scalar wallSearches = 0;    //- of which searched the octrees
-
-        scalar total() const
-        {
-            return search + forces + walls + integration + output;
-        }
-    };
+    typedef sphCloudTimings timings;
 
 
 private:
@@ -671,14 +653,7 @@ public:
 
             //- Gradients of the fluid fraction, set by the coupling before
             //  evolve() (continuity of the fluidDensity form)
-            vectorField& gradEps()
-            {
-                if (gradEps_.size() != size())
-                {
-                    gradEps_.setSize(size(), Zero);
-                }
-                return gradEps_;
-            }
+            inline vectorField& gradEps();
 
             //- Acceleration of the last evaluation
             inline const vectorField& dUdt() const;
@@ -725,16 +700,10 @@ public:
             inline label nWallCrossings() const;
 
             //- Mass balance books
-            const particleMassLedger& ledger() const
-            {
-                return *ledger_;
-            }
+            inline const particleMassLedger& ledger() const;
 
             //- Remove zones
-            const particleRemovalZones& removalZones() const
-            {
-                return zones_;
-            }
+            inline const particleRemovalZones& removalZones() const;
 
             //- Time split of evolve()
             inline const timings& timing() const;

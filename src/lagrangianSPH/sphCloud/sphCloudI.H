@@ -196,4 +196,26 @@ inline const Foam::sphCloud::timings& Foam::sphCloud::timing() const
 }
 
 
+inline Foam::vectorField& Foam::sphCloud::gradEps()
+{
+    if (gradEps_.size() != size())
+    {
+        gradEps_.setSize(size(), Zero);
+    }
+    return gradEps_;
+}
+
+
+inline const Foam::particleMassLedger& Foam::sphCloud::ledger() const
+{
+    return *ledger_;
+}
+
+
+inline const Foam::particleRemovalZones& Foam::sphCloud::removalZones() const
+{
+    return zones_;
+}
+
+
 // ************************************************************************* //
