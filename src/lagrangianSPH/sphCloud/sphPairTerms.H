@@ -122,9 +122,8 @@ inline scalar diffusion
 
 
 //- The reciprocals of a and b from one division.  A vector division
-//  holds the divider for several cycles, a product takes half a cycle;
-//  on the drum's scheme sharing it gave 1-2 % (AVX-512,
-//  doc/performance.md, "One division for three reciprocals").  Each
+//  holds the divider for several cycles, a product takes half a cycle
+//  (doc/performance.md, "One division for three reciprocals").  Each
 //  reciprocal is within a few ulp of its own division
 inline void reciprocals
 (

@@ -79,8 +79,8 @@ Usage
         fileName      | name of the .dat file                | no       | the type
     \endtable
 
-    The types particleFront and sphLeadingEdge, which this function object
-    replaces, select it too (and name the file after themselves).
+    The type names particleFront and sphLeadingEdge select it too (and
+    name the file after themselves).
 
 SourceFiles
     leadingEdge.C

@@ -31,8 +31,8 @@ Description
     bulk S_a < 1 (0.855 on a lattice at h = 1.3 dx) and this is the
     paper's XSPH; where particles crowd the drift stays the convex
     combination (1 - eps_XSPH) u_a + eps_XSPH u_mean, so a particle never
-    stops moving with its own velocity (the paper's form let the drum's
-    fluid run away in the lifter pockets, where S_a reaches 3).
+    stops moving with its own velocity (with the paper's form the drum's
+    fluid runs away in the lifter pockets, where S_a reaches 3).
 
 Usage
     \verbatim
